@@ -1,0 +1,3 @@
+modjscc_add_library(core
+  SOURCES src/normal.cpp src/encoder.cpp src/setting.cpp src/closed_forms.cpp src/invalid_parameter.cpp
+  DEPENDS Boost::headers)

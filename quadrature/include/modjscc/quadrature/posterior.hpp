@@ -1,0 +1,54 @@
+#pragma once
+/// \file
+/// The exact posterior of X given the channel output B and the side information Y (SPEC §1),
+/// in the general form that closed-loop simulators need: prior X ~ N(mu, v), SI Y = X + Z with
+/// Z ~ N(0, P_Z), and channel B = f(X / sqrt(P_enc)) + N with N ~ N(0, 1/SNR).
+///
+/// On cell k (in x: sqrt(P_enc) * C_k) the encoder is affine, so prior x SI x channel is a
+/// scaled Gaussian w_k N(x; m_k, v_post) restricted to the cell; the posterior is the mixture
+/// of these truncated Gaussians, weighted in the log domain.
+
+#include "modjscc/core/encoder.hpp"
+
+namespace modjscc::quadrature {
+
+/// Everything the decoder knows besides (b, y). Validated by PosteriorModel.
+struct DecoderSetting {
+  double prior_mean = 0.0;      ///< mu: the receiver's prediction of X
+  double prior_variance = 1.0;  ///< v > 0
+  double pz = 1.0;              ///< SI noise power P_Z > 0
+  double p_enc = 1.0;           ///< encoder normalization power P_enc > 0
+  double snr = 1.0;             ///< channel SNR > 0 (linear)
+};
+
+/// Posterior summary at one (b, y).
+struct PosteriorMoments {
+  double mean;          ///< E[X | B = b, Y = y]
+  double variance;      ///< Var[X | B = b, Y = y]
+  double log_evidence;  ///< log p(b, y), the joint density of the observations
+  int cells;            ///< cells summed (all others provably below e^-50 of the total)
+};
+
+/// The exact MMSE decoder for one encoder and decoder setting.
+class PosteriorModel {
+ public:
+  /// Throws invalid_parameter for a non-finite mean or non-positive variance, P_Z, P_enc or SNR.
+  PosteriorModel(const ModuloEncoder& encoder, const DecoderSetting& setting);
+
+  /// Mean, variance and evidence at (b, y); b, y finite (else invalid_parameter).
+  PosteriorMoments moments(double b, double y) const;
+  /// E[X | B = b, Y = y].
+  double mean(double b, double y) const { return moments(b, y).mean; }
+
+  const ModuloEncoder& encoder() const noexcept { return encoder_; }
+  const DecoderSetting& setting() const noexcept { return setting_; }
+
+ private:
+  ModuloEncoder encoder_;
+  DecoderSetting setting_;
+  double scale_;           // sqrt(P_enc)
+  double gain_;            // beta / sqrt(P_enc): slope of the encoder in x
+  double noise_variance_;  // 1/SNR
+};
+
+}  // namespace modjscc::quadrature

@@ -1,0 +1,15 @@
+#pragma once
+/// \file
+/// The exact transmit power E[A^2] of a modulo encoder on a standard normal source.
+
+#include "modjscc/core/encoder.hpp"
+
+namespace modjscc::quadrature {
+
+/// E[f(Xn)^2] for Xn ~ N(0,1), summed over cells in closed form:
+/// on cell k, E[(c_k + beta Xn)^2; C_k] = P_k ((c_k + beta mu_k)^2 + beta^2 var_k), with the
+/// truncated moments mu_k, var_k (a sum of non-negative terms: no cancellation). Cells beyond
+/// |x| = 12 carry less than 1e-32 of the mass and are left out.
+double encoder_power(const ModuloEncoder& encoder);
+
+}  // namespace modjscc::quadrature

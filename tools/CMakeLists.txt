@@ -1,0 +1,5 @@
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+add_executable(modjscc_cli main.cpp sdr_command.cpp output.cpp)
+set_target_properties(modjscc_cli PROPERTIES OUTPUT_NAME modjscc)
+target_link_libraries(modjscc_cli PRIVATE modjscc::modjscc CLI11::CLI11 nlohmann_json::nlohmann_json)
