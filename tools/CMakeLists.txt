@@ -1,5 +1,16 @@
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
-add_executable(modjscc_cli main.cpp sdr_command.cpp output.cpp)
+
+execute_process(COMMAND git rev-parse --short HEAD WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                OUTPUT_VARIABLE MODJSCC_GIT_REVISION OUTPUT_STRIP_TRAILING_WHITESPACE
+                ERROR_QUIET RESULT_VARIABLE git_result)
+if(NOT git_result EQUAL 0 OR MODJSCC_GIT_REVISION STREQUAL "")
+  set(MODJSCC_GIT_REVISION "unknown")
+endif()
+configure_file(version.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/version.cpp @ONLY)
+
+add_executable(modjscc_cli main.cpp sdr_command.cpp example_command.cpp output.cpp
+               ${CMAKE_CURRENT_BINARY_DIR}/version.cpp)
 set_target_properties(modjscc_cli PROPERTIES OUTPUT_NAME modjscc)
+target_include_directories(modjscc_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(modjscc_cli PRIVATE modjscc::modjscc CLI11::CLI11 nlohmann_json::nlohmann_json)

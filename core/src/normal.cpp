@@ -7,6 +7,10 @@
 namespace modjscc::normal {
 namespace {
 
+// Boost promotes double to long double inside erfc by default: slower, and not needed here.
+using erfc_policy = boost::math::policies::policy<boost::math::policies::promote_double<false>>;
+double erfc(double x) { return boost::math::erfc(x, erfc_policy()); }
+
 constexpr double log_sqrt_2pi = 0.91893853320467274178;
 constexpr double inv_sqrt2 = 0.70710678118654752440;
 // Below this, erfc(-x/sqrt 2) nears the subnormal range; the asymptotic series of the Mills
@@ -35,8 +39,8 @@ double log_cdf(double x) {
   if (x == infinity) return 0.0;
   if (x == -infinity) return -infinity;
   if (x < asymptotic_threshold) return log_cdf_asymptotic(x);
-  if (x < -1.0) return std::log(0.5 * boost::math::erfc(-x * inv_sqrt2));
-  return std::log1p(-0.5 * boost::math::erfc(x * inv_sqrt2));
+  if (x < -1.0) return std::log(0.5 * erfc(-x * inv_sqrt2));
+  return std::log1p(-0.5 * erfc(x * inv_sqrt2));
 }
 
 double log1m_exp(double t) {
@@ -62,8 +66,8 @@ double log_interval_mass(double a, double b) {
     return log_pb + log1m_exp(log_cdf(a) - log_pb);
   }
   // a < 0 < b: 1 - Phi(a) - Q(b), both terms at most 1/2, no cancellation.
-  const double outside = 0.5 * boost::math::erfc(-a * inv_sqrt2) +
-                         (b == infinity ? 0.0 : 0.5 * boost::math::erfc(b * inv_sqrt2));
+  const double outside = 0.5 * erfc(-a * inv_sqrt2) +
+                         (b == infinity ? 0.0 : 0.5 * erfc(b * inv_sqrt2));
   return std::log1p(-outside);
 }
 

@@ -8,6 +8,7 @@
 #include "modjscc/core/invalid_parameter.hpp"
 #include "modjscc/core/normal.hpp"
 #include "modjscc/quadrature/adaptive.hpp"
+#include "modjscc/quadrature/sinh_trapezoid.hpp"
 
 // How the distortion is integrated
 // --------------------------------
@@ -54,6 +55,11 @@ struct CellTerms {
   double active_from, active_to;  // e-range where the cell's mass is not negligible
 };
 
+struct Pair {
+  std::size_t i, j;
+  double weight;  // (mu_i - mu_j)^2
+};
+
 struct Component {
   double centre;      // c_k: mean of d given the cell
   double log_weight;  // log a_k(e)
@@ -62,8 +68,7 @@ struct Component {
 
 class DistortionIntegrand {
  public:
-  DistortionIntegrand(const ModuloEncoder& encoder, double s2, double sigma2, double tolerance)
-      : inner_tolerance_(tolerance) {
+  DistortionIntegrand(const ModuloEncoder& encoder, double s2, double sigma2) {
     const double beta = encoder.beta();
     spread_ = sigma2 + beta * beta * s2;
     const double tau2 = s2 * sigma2 / spread_;
@@ -79,6 +84,13 @@ class DistortionIntegrand {
     }
   }
 
+  /// Accuracy of each inner integral: relative to its own value, and absolute (in units of the
+  /// outer integrand), so that negligible regions of e are not over-resolved.
+  void set_inner_tolerance(double relative, double absolute) {
+    inner_relative_ = relative;
+    inner_absolute_ = absolute;
+  }
+
   /// Points in e where some m_k crosses a cell end, and the ends of the support.
   std::vector<double> breakpoints() const {
     std::vector<double> points;
@@ -91,15 +103,22 @@ class DistortionIntegrand {
     }
     points.push_back(from);
     points.push_back(to);
-    const double max_width = 0.5 * std::sqrt(gain_);
+    const double max_width = 2.0 * std::sqrt(gain_);
     const auto pieces = static_cast<long>(std::ceil((to - from) / max_width));
     for (long i = 1; i < pieces; ++i)
       points.push_back(from + (to - from) * static_cast<double>(i) / static_cast<double>(pieces));
     std::sort(points.begin(), points.end());
-    points.erase(std::remove_if(points.begin(), points.end(),
-                                [&](double p) { return p < from || p > to; }),
-                 points.end());
-    return points;
+    // Transitions closer than half their width blur into one: one breakpoint serves them all.
+    const double merge = 0.5 * sd_ * gain_;
+    std::vector<double> kept;
+    for (double p : points) {
+      if (p < from || p > to) continue;
+      if (kept.empty() || p - kept.back() > merge || p == to) kept.push_back(p);
+    }
+    if (kept.size() >= 2 && kept[kept.size() - 1] - kept[kept.size() - 2] <= merge &&
+        kept.size() > 2)
+      kept.erase(kept.end() - 2);
+    return kept;
   }
 
   Sample operator()(double e) const {
@@ -152,52 +171,96 @@ class DistortionIntegrand {
         spread += std::exp(c.log_weight) * (c.mean - mean) * (c.mean - mean);
       return {scale * spread, 0.0};
     }
+    // Exact pairwise form: sum_k p_k (mu_k - mubar)^2 = sum_{i<j} (mu_i - mu_j)^2 p_i p_j / p.
+    // Since p_i p_j / p <= sqrt(p_i p_j) / 2, pair (i, j) contributes at most
+    // B_ij = (mu_i - mu_j)^2 sqrt(a_i a_j) exp(-gap^2/(8 S)) / 2, spread as N(d; midpoint, S)
+    // (tighter when another component lies between them). Pairs whose bound is negligible are
+    // dropped (their bounds join the error); each other pair is a single bump where the two
+    // weights cross, integrated by the sinh-trapezoidal rule.
+    const double absolute = std::max(inner_relative_ * within, inner_absolute_) / scale;
+    const std::size_t n = components.size();
+    const double drop_each = 0.1 * absolute / static_cast<double>(n * (n - 1) / 2);
     const double inv_two_spread = 0.5 / spread_;
     const double norm = 1.0 / std::sqrt(2.0 * M_PI * spread_);
-    auto integrand = [&](double d) -> Sample {
-      double q_max = -std::numeric_limits<double>::infinity();
-      for (const auto& c : components)
-        q_max = std::max(q_max, c.log_weight - (d - c.centre) * (d - c.centre) * inv_two_spread);
-      double mass = 0, first = 0;
-      thread_local std::vector<double> weights;
-      weights.resize(components.size());
-      for (std::size_t i = 0; i < components.size(); ++i) {
-        const auto& c = components[i];
-        weights[i] = std::exp(c.log_weight - (d - c.centre) * (d - c.centre) * inv_two_spread - q_max);
-        mass += weights[i];
-        first += weights[i] * c.mean;
-      }
-      const double mean = first / mass;
-      double spread = 0;
-      for (std::size_t i = 0; i < components.size(); ++i) {
-        const double deviation = components[i].mean - mean;
-        spread += weights[i] * deviation * deviation;
-      }
-      return {norm * std::exp(q_max) * spread, 0.0};
-    };
-    std::vector<double> points{lowest - activity_width * sd_d, highest + activity_width * sd_d};
-    for (std::size_t i = 0; i < components.size(); ++i) {
-      points.push_back(components[i].centre);
-      if (i + 1 < components.size()) {
-        const auto &a = components[i], &b = components[i + 1];
-        const double gap = b.centre - a.centre;
-        if (gap > 0) {
-          const double crossing = 0.5 * (a.centre + b.centre) + spread_ * (a.log_weight - b.log_weight) / gap;
-          if (crossing > points[0] && crossing < points[1]) points.push_back(crossing);
+    thread_local std::vector<double> exponents;
+    exponents.resize(n);
+    double value = 0, error = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      for (std::size_t j = i + 1; j < n; ++j) {
+        const Component &first = components[i], &second = components[j];
+        const double gap = second.centre - first.centre;
+        const double difference = first.mean - second.mean;
+        // log of the bound on integral p_i p_j / p: sqrt(p_i p_j)/2 always, and p_i p_j / p_k for
+        // any component k between them, which integrates to
+        // (a_i a_j / a_k) exp(-(c_k - c_i)(c_j - c_k)/S).
+        double log_bound = 0.5 * (first.log_weight + second.log_weight) -
+                           gap * gap / (8.0 * spread_) - M_LN2;
+        for (std::size_t k = i + 1; k < j; ++k)
+          log_bound = std::min(log_bound, first.log_weight + second.log_weight -
+                                              components[k].log_weight -
+                                              (components[k].centre - first.centre) *
+                                                  (second.centre - components[k].centre) / spread_);
+        const double bound = difference * difference * std::exp(log_bound);
+        if (!(bound > drop_each)) {
+          error += bound;
+          continue;
         }
+        // (mu_i - mu_j)^2 p_i p_j / p at d, all in the log domain relative to the largest term.
+        auto pair_term = [&](double d) {
+          auto exponent = [&](std::size_t k) {
+            const double offset = d - components[k].centre;
+            return components[k].log_weight - offset * offset * inv_two_spread;
+          };
+          // Components are sorted by centre and their log weights are <= 0: walking outwards
+          // from the pair, the first one below q_max - 46 on Gaussian distance alone ends the walk.
+          double q_max = -std::numeric_limits<double>::infinity();
+          for (std::size_t k = i; k <= j; ++k) q_max = std::max(q_max, exponents[k] = exponent(k));
+          std::size_t low = i, high = j;
+          while (low > 0) {
+            const double offset = d - components[low - 1].centre;
+            if (-offset * offset * inv_two_spread < q_max - negligible_log_ratio) break;
+            --low;
+            q_max = std::max(q_max, exponents[low] = exponent(low));
+          }
+          while (high + 1 < n) {
+            const double offset = d - components[high + 1].centre;
+            if (-offset * offset * inv_two_spread < q_max - negligible_log_ratio) break;
+            ++high;
+            q_max = std::max(q_max, exponents[high] = exponent(high));
+          }
+          const double q_pair = exponents[i] + exponents[j] - 2 * q_max;
+          if (q_pair < -2 * negligible_log_ratio) return 0.0;
+          double mass = 0;
+          for (std::size_t k = low; k <= high; ++k) {
+            const double q = exponents[k] - q_max;
+            if (q > -negligible_log_ratio) mass += std::exp(q);
+          }
+          return norm * difference * difference * std::exp(q_pair + q_max) / mass;
+        };
+        const double mid = 0.5 * (first.centre + second.centre);
+        const double reach = (std::sqrt(2.0 * std::log(bound / drop_each)) + 1.0) * sd_d;
+        const double crossing =
+            gap > 0 ? mid + spread_ * (first.log_weight - second.log_weight) / gap : mid;
+        const double centre = std::clamp(crossing, mid - reach, mid + reach);
+        const double width = gap > 0 ? std::min(2.0 * spread_ / gap, sd_d) : sd_d;
+        SinhTrapezoidOptions options;
+        options.relative_tolerance = inner_relative_;
+        options.absolute_tolerance = 0.5 * absolute / static_cast<double>(n);
+        // A pair near the drop threshold needs few digits: start coarser.
+        if (bound < 1e4 * options.absolute_tolerance) options.initial_level = -1;
+        const AdaptiveResult r =
+            integrate_sinh_trapezoid(pair_term, centre, width, mid - reach, mid + reach, options);
+        // Beyond mid +- reach the pair has at most drop_each left.
+        value += r.value;
+        error += r.error + drop_each;
       }
     }
-    AdaptiveOptions options;
-    options.relative_tolerance = inner_tolerance_;
-    options.absolute_tolerance = inner_tolerance_ * within / scale;
-    options.max_panels = 2000;
-    const AdaptiveResult r = integrate_adaptive(integrand, points, options);
-    return {scale * r.value, scale * r.error};
+    return {scale * value, scale * error};
   }
 
   std::vector<CellTerms> cells_;
   double spread_, kappa_, gain_, variance_, sd_;
-  double inner_tolerance_;
+  double inner_relative_ = 1e-3, inner_absolute_ = 0.0;
 };
 
 }  // namespace
@@ -209,13 +272,21 @@ SdrResult sdr_modulo(const ModuloEncoder& encoder, const Setting& setting,
   const double s2 = setting.si_noise_ratio(), sigma2 = 1.0 / setting.snr();
   // The quadrature's own error bounds are pessimistic (|K21 - G10|); aim a little below the
   // request so the reported bound meets it.
-  const double target = 0.5 * options.relative_tolerance;
-  const DistortionIntegrand integrand(encoder, s2, sigma2, 0.1 * target);
+  const double target = options.relative_tolerance;
+  DistortionIntegrand integrand(encoder, s2, sigma2);
+  const std::vector<double> breakpoints = integrand.breakpoints();
   AdaptiveOptions outer;
-  outer.relative_tolerance = 0.9 * target;
   outer.max_panels = options.max_panels;
   outer.parallel = options.parallel;
-  const AdaptiveResult r = integrate_adaptive(integrand, integrand.breakpoints(), outer);
+  // Pass 1: the distortion to 1e-2, which sets the absolute scale of pass 2's tolerances.
+  outer.relative_tolerance = 1e-2;
+  integrand.set_inner_tolerance(1e-3, 0.0);
+  const double rough = integrate_adaptive(integrand, breakpoints, outer).value;
+  // Pass 2: inner errors may add up to a tenth of the target over the whole e-range.
+  const double length = breakpoints.back() - breakpoints.front();
+  integrand.set_inner_tolerance(0.1 * target, 0.1 * target * rough / length);
+  outer.relative_tolerance = 0.9 * target;
+  const AdaptiveResult r = integrate_adaptive(integrand, breakpoints, outer);
 
   SdrResult result;
   result.distortion = r.value;

@@ -10,6 +10,7 @@
 /// number of threads.
 
 #include <algorithm>
+#include <array>
 #include <boost/math/quadrature/gauss.hpp>
 #include <boost/math/quadrature/gauss_kronrod.hpp>
 #include <cmath>
@@ -53,17 +54,32 @@ Panel kronrod_panel(const F& f, double lower, double upper) {
   const auto& wk = Kronrod::weights();
   const auto& wg = Gauss::weights();
   const double half = 0.5 * (upper - lower), mid = 0.5 * (upper + lower);
+  std::array<double, 21> values;
   const Sample center = f(mid);
-  double kronrod = wk[0] * center.value, gauss = 0.0, inner = wk[0] * center.error;
+  values[0] = center.value;
+  double inner = wk[0] * center.error;
   for (std::size_t i = 1; i < x.size(); ++i) {
     const Sample plus = f(mid + half * x[i]), minus = f(mid - half * x[i]);
-    kronrod += wk[i] * (plus.value + minus.value);
+    values[2 * i - 1] = plus.value;
+    values[2 * i] = minus.value;
     inner += wk[i] * (plus.error + minus.error);
-    if (i % 2 == 1) gauss += wg[i / 2] * (plus.value + minus.value);
   }
+  double kronrod = wk[0] * values[0], gauss = 0.0;
+  for (std::size_t i = 1; i < x.size(); ++i) {
+    const double pair = values[2 * i - 1] + values[2 * i];
+    kronrod += wk[i] * pair;
+    if (i % 2 == 1) gauss += wg[i / 2] * pair;
+  }
+  // QUADPACK's error estimate (qk21): |K - G| scaled by its size relative to the integrand's
+  // mean absolute deviation `spread`, since K21 is far more accurate than G10 once they agree.
+  const double mean = 0.5 * kronrod;
+  double spread = wk[0] * std::abs(values[0] - mean);
+  for (std::size_t i = 1; i < x.size(); ++i)
+    spread += wk[i] * (std::abs(values[2 * i - 1] - mean) + std::abs(values[2 * i] - mean));
+  double error = std::abs(kronrod - gauss);
+  if (spread > 0 && error > 0) error = spread * std::min(1.0, std::pow(200.0 * error / spread, 1.5));
   const double rounding = 50 * std::numeric_limits<double>::epsilon() * std::abs(kronrod);
-  return {lower, upper, half * kronrod,
-          half * (std::max(std::abs(kronrod - gauss), rounding) + inner)};
+  return {lower, upper, half * kronrod, half * (std::max(error, rounding) + inner)};
 }
 
 }  // namespace detail

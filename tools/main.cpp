@@ -1,0 +1,41 @@
+// The modjscc command-line tool. Bad input: one line on stderr, exit 2.
+
+#include <CLI/CLI.hpp>
+#include <iostream>
+
+#include "example_command.hpp"
+#include "modjscc/core/invalid_parameter.hpp"
+#include "sdr_command.hpp"
+#include "version.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"modjscc: optimized modulo JSCC encoders with receiver side information, and "
+               "LQG control-cost bounds"};
+  app.set_version_flag("--version", modjscc::cli::version_line());
+  app.require_subcommand(0, 1);
+  modjscc::cli::add_sdr_command(app);
+  modjscc::cli::add_example_command(app);
+  try {
+    app.parse(argc, argv);
+    if (app.get_subcommands().empty()) modjscc::cli::run_example();
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "modjscc: error: " << e.what() << " (see --help)\n";
+    return 2;
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "modjscc: error: " << e.what() << "\n";
+    return 2;
+  } catch (const modjscc::outside_supported_range& e) {
+    std::cerr << "modjscc: error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "modjscc: failed: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}
