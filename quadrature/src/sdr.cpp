@@ -8,7 +8,7 @@
 #include "modjscc/core/invalid_parameter.hpp"
 #include "modjscc/core/normal.hpp"
 #include "modjscc/quadrature/adaptive.hpp"
-#include "modjscc/quadrature/sinh_trapezoid.hpp"
+#include "modjscc/quadrature/trapezoid.hpp"
 
 // How the distortion is integrated
 // --------------------------------
@@ -55,9 +55,14 @@ struct CellTerms {
   double active_from, active_to;  // e-range where the cell's mass is not negligible
 };
 
-struct Pair {
+// A pair of cells whose confusion is not negligible, and where its bump lies in d.
+struct KeptPair {
   std::size_t i, j;
-  double weight;  // (mu_i - mu_j)^2
+  double bound;       // upper bound of its contribution
+  double difference;  // mu_i - mu_j
+  double mid, reach;  // it is integrated over mid +- reach
+  double crossing;    // where the two posteriors cross
+  double width;       // scale of the bump there
 };
 
 struct Component {
@@ -87,9 +92,14 @@ class DistortionIntegrand {
   /// Accuracy of each inner integral: relative to its own value, and absolute (in units of the
   /// outer integrand), so that negligible regions of e are not over-resolved.
   void set_inner_tolerance(double relative, double absolute) {
+    bound_only_ = false;
     inner_relative_ = relative;
     inner_absolute_ = absolute;
   }
+
+  /// Replace each inner integral by its upper bound (the sum of the pair bounds): the outer
+  /// integral is then an upper bound of the distortion, cheap to compute.
+  void set_bound_only() { bound_only_ = true; }
 
   /// Points in e where some m_k crosses a cell end, and the ends of the support.
   std::vector<double> breakpoints() const {
@@ -175,16 +185,18 @@ class DistortionIntegrand {
     // Since p_i p_j / p <= sqrt(p_i p_j) / 2, pair (i, j) contributes at most
     // B_ij = (mu_i - mu_j)^2 sqrt(a_i a_j) exp(-gap^2/(8 S)) / 2, spread as N(d; midpoint, S)
     // (tighter when another component lies between them). Pairs whose bound is negligible are
-    // dropped (their bounds join the error); each other pair is a single bump where the two
-    // weights cross, integrated by the sinh-trapezoidal rule.
+    // dropped (their bounds join the error). Each other pair is a single bump where the two
+    // weights cross: integrated pair by pair with the sinh-trapezoidal rule, or, when many
+    // overlapping pairs count, all at once with the uniform trapezoidal rule.
     const double absolute = std::max(inner_relative_ * within, inner_absolute_) / scale;
     const std::size_t n = components.size();
     const double drop_each = 0.1 * absolute / static_cast<double>(n * (n - 1) / 2);
     const double inv_two_spread = 0.5 / spread_;
     const double norm = 1.0 / std::sqrt(2.0 * M_PI * spread_);
-    thread_local std::vector<double> exponents;
-    exponents.resize(n);
-    double value = 0, error = 0;
+    thread_local std::vector<KeptPair> kept;
+    kept.clear();
+    double dropped = 0, from = std::numeric_limits<double>::infinity(), to = -from;
+    double sharpest = sd_d;  // narrowest bump width among kept pairs
     for (std::size_t i = 0; i < n; ++i) {
       for (std::size_t j = i + 1; j < n; ++j) {
         const Component &first = components[i], &second = components[j];
@@ -201,56 +213,111 @@ class DistortionIntegrand {
                                               (components[k].centre - first.centre) *
                                                   (second.centre - components[k].centre) / spread_);
         const double bound = difference * difference * std::exp(log_bound);
-        if (!(bound > drop_each)) {
-          error += bound;
+        if (bound_only_ || !(bound > drop_each)) {
+          dropped += bound;
           continue;
         }
-        // (mu_i - mu_j)^2 p_i p_j / p at d, all in the log domain relative to the largest term.
+        const double mid = 0.5 * (first.centre + second.centre);
+        // Beyond mid +- reach the pair's Gaussian bound leaves at most drop_each.
+        const double reach = (std::sqrt(2.0 * std::log(bound / drop_each)) + 1.0) * sd_d;
+        const double crossing =
+            gap > 0 ? mid + spread_ * (first.log_weight - second.log_weight) / gap : mid;
+        const double width = gap > 0 ? std::min(2.0 * spread_ / gap, sd_d) : sd_d;
+        kept.push_back({i, j, bound, difference, mid, reach,
+                        std::clamp(crossing, mid - reach, mid + reach), width});
+        from = std::min(from, mid - reach);
+        to = std::max(to, mid + reach);
+        sharpest = std::min(sharpest, width);
+      }
+    }
+    if (bound_only_) return {scale * dropped, 0.0};
+    if (kept.empty()) return {0.0, scale * dropped};
+    // Log weights at d relative to their maximum q_max; components far below it are skipped.
+    // Components are sorted by centre and their log weights are <= 0, so walking outwards from
+    // [from_index, to_index], the first one below q_max - 46 on Gaussian distance alone ends it.
+    thread_local std::vector<double> exponents;
+    exponents.resize(n);
+    auto weigh = [&](double d, std::size_t low, std::size_t high, std::size_t& first_used,
+                     std::size_t& last_used) {
+      auto exponent = [&](std::size_t k) {
+        const double offset = d - components[k].centre;
+        return components[k].log_weight - offset * offset * inv_two_spread;
+      };
+      double q_max = -std::numeric_limits<double>::infinity();
+      for (std::size_t k = low; k <= high; ++k) q_max = std::max(q_max, exponents[k] = exponent(k));
+      while (low > 0) {
+        const double offset = d - components[low - 1].centre;
+        if (-offset * offset * inv_two_spread < q_max - negligible_log_ratio) break;
+        --low;
+        q_max = std::max(q_max, exponents[low] = exponent(low));
+      }
+      while (high + 1 < n) {
+        const double offset = d - components[high + 1].centre;
+        if (-offset * offset * inv_two_spread < q_max - negligible_log_ratio) break;
+        ++high;
+        q_max = std::max(q_max, exponents[high] = exponent(high));
+      }
+      first_used = low;
+      last_used = high;
+      return q_max;
+    };
+    // Two ways to the same integral; take the cheaper. Pair by pair, each bump costs ~40 nodes
+    // of the sinh rule; all at once, the uniform rule needs steps of ~0.2 of the sharpest bump.
+    const double pairwise_cost = 40.0 * static_cast<double>(kept.size());
+    const double joint_cost = (to - from) / (0.2 * sharpest);
+    TrapezoidOptions options;
+    options.relative_tolerance = inner_relative_;
+    double value = 0, error = dropped;
+    if (joint_cost < pairwise_cost) {
+      // sum_k p_k (mu_k - mubar)^2 at d.
+      auto spread_term = [&](double d) {
+        std::size_t low = 0, high = 0;
+        const std::size_t nearest = static_cast<std::size_t>(
+            std::lower_bound(components.begin(), components.end(), d,
+                             [](const Component& c, double x) { return c.centre < x; }) -
+            components.begin());
+        const std::size_t start = std::min(nearest, n - 1);
+        const double q_max = weigh(d, start, start, low, high);
+        double mass = 0, first = 0;
+        for (std::size_t k = low; k <= high; ++k) {
+          const double q = exponents[k] - q_max;
+          exponents[k] = q > -negligible_log_ratio ? std::exp(q) : 0.0;
+          mass += exponents[k];
+          first += exponents[k] * components[k].mean;
+        }
+        const double mean = first / mass;
+        double spread = 0;
+        for (std::size_t k = low; k <= high; ++k) {
+          const double deviation = components[k].mean - mean;
+          spread += exponents[k] * deviation * deviation;
+        }
+        return norm * std::exp(q_max) * spread;
+      };
+      options.absolute_tolerance = 0.5 * absolute;
+      const AdaptiveResult r = integrate_trapezoid(spread_term, from, to, 0.7 * sharpest, options);
+      value = r.value;
+      error += r.error + drop_each * static_cast<double>(kept.size());
+    } else {
+      options.absolute_tolerance = 0.5 * absolute / static_cast<double>(kept.size());
+      for (const KeptPair& pair : kept) {
+        // (mu_i - mu_j)^2 p_i p_j / p at d.
         auto pair_term = [&](double d) {
-          auto exponent = [&](std::size_t k) {
-            const double offset = d - components[k].centre;
-            return components[k].log_weight - offset * offset * inv_two_spread;
-          };
-          // Components are sorted by centre and their log weights are <= 0: walking outwards
-          // from the pair, the first one below q_max - 46 on Gaussian distance alone ends the walk.
-          double q_max = -std::numeric_limits<double>::infinity();
-          for (std::size_t k = i; k <= j; ++k) q_max = std::max(q_max, exponents[k] = exponent(k));
-          std::size_t low = i, high = j;
-          while (low > 0) {
-            const double offset = d - components[low - 1].centre;
-            if (-offset * offset * inv_two_spread < q_max - negligible_log_ratio) break;
-            --low;
-            q_max = std::max(q_max, exponents[low] = exponent(low));
-          }
-          while (high + 1 < n) {
-            const double offset = d - components[high + 1].centre;
-            if (-offset * offset * inv_two_spread < q_max - negligible_log_ratio) break;
-            ++high;
-            q_max = std::max(q_max, exponents[high] = exponent(high));
-          }
-          const double q_pair = exponents[i] + exponents[j] - 2 * q_max;
+          std::size_t low = 0, high = 0;
+          const double q_max = weigh(d, pair.i, pair.j, low, high);
+          const double q_pair = exponents[pair.i] + exponents[pair.j] - 2 * q_max;
           if (q_pair < -2 * negligible_log_ratio) return 0.0;
           double mass = 0;
           for (std::size_t k = low; k <= high; ++k) {
             const double q = exponents[k] - q_max;
             if (q > -negligible_log_ratio) mass += std::exp(q);
           }
-          return norm * difference * difference * std::exp(q_pair + q_max) / mass;
+          return norm * pair.difference * pair.difference * std::exp(q_pair + q_max) / mass;
         };
-        const double mid = 0.5 * (first.centre + second.centre);
-        const double reach = (std::sqrt(2.0 * std::log(bound / drop_each)) + 1.0) * sd_d;
-        const double crossing =
-            gap > 0 ? mid + spread_ * (first.log_weight - second.log_weight) / gap : mid;
-        const double centre = std::clamp(crossing, mid - reach, mid + reach);
-        const double width = gap > 0 ? std::min(2.0 * spread_ / gap, sd_d) : sd_d;
-        SinhTrapezoidOptions options;
-        options.relative_tolerance = inner_relative_;
-        options.absolute_tolerance = 0.5 * absolute / static_cast<double>(n);
         // A pair near the drop threshold needs few digits: start coarser.
-        if (bound < 1e4 * options.absolute_tolerance) options.initial_level = -1;
-        const AdaptiveResult r =
-            integrate_sinh_trapezoid(pair_term, centre, width, mid - reach, mid + reach, options);
-        // Beyond mid +- reach the pair has at most drop_each left.
+        options.initial_level = pair.bound < 1e4 * options.absolute_tolerance ? -1 : 0;
+        const AdaptiveResult r = integrate_sinh_trapezoid(
+            pair_term, pair.crossing, pair.width, pair.mid - pair.reach, pair.mid + pair.reach,
+            options);
         value += r.value;
         error += r.error + drop_each;
       }
@@ -261,6 +328,7 @@ class DistortionIntegrand {
   std::vector<CellTerms> cells_;
   double spread_, kappa_, gain_, variance_, sd_;
   double inner_relative_ = 1e-3, inner_absolute_ = 0.0;
+  bool bound_only_ = false;
 };
 
 }  // namespace
@@ -270,23 +338,29 @@ SdrResult sdr_modulo(const ModuloEncoder& encoder, const Setting& setting,
   require_open_interval("relative_tolerance", options.relative_tolerance, 1e-14, 1.0);
   if (options.max_panels < 1) throw invalid_parameter("max_panels", options.max_panels, "[1, inf)");
   const double s2 = setting.si_noise_ratio(), sigma2 = 1.0 / setting.snr();
-  // The quadrature's own error bounds are pessimistic (|K21 - G10|); aim a little below the
-  // request so the reported bound meets it.
   const double target = options.relative_tolerance;
   DistortionIntegrand integrand(encoder, s2, sigma2);
   const std::vector<double> breakpoints = integrand.breakpoints();
+  const double length = breakpoints.back() - breakpoints.front();
   AdaptiveOptions outer;
   outer.max_panels = options.max_panels;
   outer.parallel = options.parallel;
-  // Pass 1: the distortion to 1e-2, which sets the absolute scale of pass 2's tolerances.
+  // Pass 1: an upper bound of the distortion (inner integrals replaced by their bounds), to 1e-2;
+  // it sets the absolute scale of the inner tolerances.
   outer.relative_tolerance = 1e-2;
-  integrand.set_inner_tolerance(1e-3, 0.0);
-  const double rough = integrate_adaptive(integrand, breakpoints, outer).value;
-  // Pass 2: inner errors may add up to a tenth of the target over the whole e-range.
-  const double length = breakpoints.back() - breakpoints.front();
-  integrand.set_inner_tolerance(0.1 * target, 0.1 * target * rough / length);
+  integrand.set_bound_only();
+  double scale = integrate_adaptive(integrand, breakpoints, outer).value;
+  // Pass 2: inner errors may add up to a tenth of the target over the whole e-range. The bound
+  // may overstate the distortion; if that leaves the inner errors too large, pass 2 runs again
+  // on the scale it found.
   outer.relative_tolerance = 0.9 * target;
-  const AdaptiveResult r = integrate_adaptive(integrand, breakpoints, outer);
+  AdaptiveResult r;
+  for (int attempt = 0; attempt < 2; ++attempt) {
+    integrand.set_inner_tolerance(0.1 * target, 0.1 * target * scale / length);
+    r = integrate_adaptive(integrand, breakpoints, outer);
+    if (r.converged || scale <= 2 * r.value) break;
+    scale = r.value;
+  }
 
   SdrResult result;
   result.distortion = r.value;

@@ -46,36 +46,47 @@ struct Panel {
   double lower, upper, value, error;
 };
 
-template <class F>
-Panel kronrod_panel(const F& f, double lower, double upper) {
-  using Kronrod = boost::math::quadrature::gauss_kronrod<double, 21>;
-  using Gauss = boost::math::quadrature::gauss<double, 10>;
-  const auto& x = Kronrod::abscissa();  // x[0] = 0; odd entries are the Gauss nodes
-  const auto& wk = Kronrod::weights();
-  const auto& wg = Gauss::weights();
-  const double half = 0.5 * (upper - lower), mid = 0.5 * (upper + lower);
-  std::array<double, 21> values;
-  const Sample center = f(mid);
-  values[0] = center.value;
-  double inner = wk[0] * center.error;
-  for (std::size_t i = 1; i < x.size(); ++i) {
-    const Sample plus = f(mid + half * x[i]), minus = f(mid - half * x[i]);
-    values[2 * i - 1] = plus.value;
-    values[2 * i] = minus.value;
-    inner += wk[i] * (plus.error + minus.error);
+// The G10/K21 pair on [-1, 1]: 21 Kronrod nodes, the odd-indexed ones shared with Gauss.
+struct KronrodRule {
+  std::array<double, 21> nodes, kronrod_weights, gauss_weights;  // gauss weight 0 off-Gauss nodes
+  KronrodRule() {
+    using Kronrod = boost::math::quadrature::gauss_kronrod<double, 21>;
+    using Gauss = boost::math::quadrature::gauss<double, 10>;
+    const auto& x = Kronrod::abscissa();  // x[0] = 0, then alternately Kronrod-only and Gauss
+    const auto& wk = Kronrod::weights();
+    const auto& wg = Gauss::weights();
+    nodes[0] = 0.0;
+    kronrod_weights[0] = wk[0];
+    gauss_weights[0] = 0.0;
+    for (std::size_t i = 1; i < x.size(); ++i) {
+      nodes[2 * i - 1] = x[i];
+      nodes[2 * i] = -x[i];
+      kronrod_weights[2 * i - 1] = kronrod_weights[2 * i] = wk[i];
+      gauss_weights[2 * i - 1] = gauss_weights[2 * i] = (i % 2 == 1) ? wg[i / 2] : 0.0;
+    }
   }
-  double kronrod = wk[0] * values[0], gauss = 0.0;
-  for (std::size_t i = 1; i < x.size(); ++i) {
-    const double pair = values[2 * i - 1] + values[2 * i];
-    kronrod += wk[i] * pair;
-    if (i % 2 == 1) gauss += wg[i / 2] * pair;
+  static const KronrodRule& instance() {
+    static const KronrodRule rule;
+    return rule;
+  }
+};
+
+// One panel from its 21 samples at lower + (upper - lower)(1 + node)/2.
+inline Panel kronrod_panel(double lower, double upper, const Sample* samples) {
+  const KronrodRule& rule = KronrodRule::instance();
+  const double half = 0.5 * (upper - lower);
+  double kronrod = 0, gauss = 0, inner = 0;
+  for (std::size_t i = 0; i < 21; ++i) {
+    kronrod += rule.kronrod_weights[i] * samples[i].value;
+    gauss += rule.gauss_weights[i] * samples[i].value;
+    inner += rule.kronrod_weights[i] * samples[i].error;
   }
   // QUADPACK's error estimate (qk21): |K - G| scaled by its size relative to the integrand's
   // mean absolute deviation `spread`, since K21 is far more accurate than G10 once they agree.
   const double mean = 0.5 * kronrod;
-  double spread = wk[0] * std::abs(values[0] - mean);
-  for (std::size_t i = 1; i < x.size(); ++i)
-    spread += wk[i] * (std::abs(values[2 * i - 1] - mean) + std::abs(values[2 * i] - mean));
+  double spread = 0;
+  for (std::size_t i = 0; i < 21; ++i)
+    spread += rule.kronrod_weights[i] * std::abs(samples[i].value - mean);
   double error = std::abs(kronrod - gauss);
   if (spread > 0 && error > 0) error = spread * std::min(1.0, std::pow(200.0 * error / spread, 1.5));
   const double rounding = 50 * std::numeric_limits<double>::epsilon() * std::abs(kronrod);
@@ -103,11 +114,20 @@ AdaptiveResult integrate_adaptive(const F& f, std::vector<double> breakpoints,
   std::vector<detail::Panel> panels;
   const long evaluations_per_panel = 21;
   while (true) {
-    std::vector<detail::Panel> fresh(pending.size());
+    // All nodes of all new panels are evaluated together, so threads share the work evenly.
+    const auto& nodes = detail::KronrodRule::instance().nodes;
     const long count = static_cast<long>(pending.size());
-#pragma omp parallel for schedule(dynamic, 1) if (options.parallel && count > 1)
+    std::vector<Sample> samples(static_cast<std::size_t>(count) * 21);
+    const long total = count * 21;
+#pragma omp parallel for schedule(dynamic, 4) if (options.parallel && total > 21)
+    for (long n = 0; n < total; ++n) {
+      const auto& panel = pending[n / 21];
+      const double half = 0.5 * (panel.second - panel.first);
+      samples[n] = f(panel.first + half * (1.0 + nodes[n % 21]));
+    }
+    std::vector<detail::Panel> fresh(pending.size());
     for (long i = 0; i < count; ++i)
-      fresh[i] = detail::kronrod_panel(f, pending[i].first, pending[i].second);
+      fresh[i] = detail::kronrod_panel(pending[i].first, pending[i].second, &samples[i * 21]);
     result.evaluations += count * evaluations_per_panel;
     // Merge the new panels into place (refined panels were removed, their halves are fresh).
     std::vector<detail::Panel> merged;

@@ -1,4 +1,4 @@
-#include "modjscc/quadrature/sinh_trapezoid.hpp"
+#include "modjscc/quadrature/trapezoid.hpp"
 
 namespace modjscc::quadrature::detail {
 
