@@ -45,6 +45,7 @@ namespace {
 
 constexpr double source_support = 10.5;   // cells meeting [-10.5, 10.5] are integrated
 constexpr double activity_width = 10.0;   // a cell is active while m_k is within 10 sd of it
+constexpr double gaussian_reach = 12.0;   // ... and e - kappa c_k within 12 sd of 0
 constexpr double negligible_log_ratio = 46.0;  // components below e^-46 of the largest dropped
 constexpr long max_cells = 20000;
 constexpr double log_2pi = 1.83787706640934548356;
@@ -83,9 +84,11 @@ class DistortionIntegrand {
     sd_ = std::sqrt(variance_);
     for (const Cell& cell : encoder.cells_covering(-source_support, source_support, max_cells)) {
       const double shift = kappa_ * cell.offset;
-      cells_.push_back({cell.offset, cell.lower, cell.upper,
-                        gain_ * (cell.lower - activity_width * sd_) + shift,
-                        gain_ * (cell.upper + activity_width * sd_) + shift});
+      // a_k(e) <= N(e - kappa c_k; 0, 1 + tau2): beyond 12 sd of that the cell is negligible too.
+      const double reach = gaussian_reach * std::sqrt(gain_);
+      const double from = std::max(gain_ * (cell.lower - activity_width * sd_), -reach) + shift;
+      const double to = std::min(gain_ * (cell.upper + activity_width * sd_), reach) + shift;
+      if (from < to) cells_.push_back({cell.offset, cell.lower, cell.upper, from, to});
     }
   }
 
@@ -118,8 +121,8 @@ class DistortionIntegrand {
     for (long i = 1; i < pieces; ++i)
       points.push_back(from + (to - from) * static_cast<double>(i) / static_cast<double>(pieces));
     std::sort(points.begin(), points.end());
-    // Transitions closer than half their width blur into one: one breakpoint serves them all.
-    const double merge = 0.5 * sd_ * gain_;
+    // Transitions closer than twice their width blur into one: one breakpoint serves them all.
+    const double merge = 2.0 * sd_ * gain_;
     std::vector<double> kept;
     for (double p : points) {
       if (p < from || p > to) continue;
@@ -190,13 +193,10 @@ class DistortionIntegrand {
     // overlapping pairs count, all at once with the uniform trapezoidal rule.
     const double absolute = std::max(inner_relative_ * within, inner_absolute_) / scale;
     const std::size_t n = components.size();
-    const double drop_each = 0.1 * absolute / static_cast<double>(n * (n - 1) / 2);
     const double inv_two_spread = 0.5 / spread_;
     const double norm = 1.0 / std::sqrt(2.0 * M_PI * spread_);
     thread_local std::vector<KeptPair> kept;
     kept.clear();
-    double dropped = 0, from = std::numeric_limits<double>::infinity(), to = -from;
-    double sharpest = sd_d;  // narrowest bump width among kept pairs
     for (std::size_t i = 0; i < n; ++i) {
       for (std::size_t j = i + 1; j < n; ++j) {
         const Component &first = components[i], &second = components[j];
@@ -207,28 +207,44 @@ class DistortionIntegrand {
         // (a_i a_j / a_k) exp(-(c_k - c_i)(c_j - c_k)/S).
         double log_bound = 0.5 * (first.log_weight + second.log_weight) -
                            gap * gap / (8.0 * spread_) - M_LN2;
-        for (std::size_t k = i + 1; k < j; ++k)
+        // (the neighbours of the pair and the middle one are the candidates worth trying)
+        for (std::size_t k : {i + 1, (i + j) / 2, j - 1}) {
+          if (k <= i || k >= j) continue;
           log_bound = std::min(log_bound, first.log_weight + second.log_weight -
                                               components[k].log_weight -
                                               (components[k].centre - first.centre) *
                                                   (second.centre - components[k].centre) / spread_);
-        const double bound = difference * difference * std::exp(log_bound);
-        if (bound_only_ || !(bound > drop_each)) {
-          dropped += bound;
-          continue;
         }
+        const double bound = difference * difference * std::exp(log_bound);
         const double mid = 0.5 * (first.centre + second.centre);
-        // Beyond mid +- reach the pair's Gaussian bound leaves at most drop_each.
-        const double reach = (std::sqrt(2.0 * std::log(bound / drop_each)) + 1.0) * sd_d;
         const double crossing =
             gap > 0 ? mid + spread_ * (first.log_weight - second.log_weight) / gap : mid;
         const double width = gap > 0 ? std::min(2.0 * spread_ / gap, sd_d) : sd_d;
-        kept.push_back({i, j, bound, difference, mid, reach,
-                        std::clamp(crossing, mid - reach, mid + reach), width});
-        from = std::min(from, mid - reach);
-        to = std::max(to, mid + reach);
-        sharpest = std::min(sharpest, width);
+        kept.push_back({i, j, bound, difference, mid, 0.0, crossing, width});
       }
+    }
+    // Drop the pairs whose bounds are below a quarter of the budget shared among all pairs.
+    const double drop_below = 0.25 * absolute / static_cast<double>(kept.size());
+    double dropped = 0;
+    std::size_t count = 0;
+    for (const KeptPair& pair : kept) {
+      if (bound_only_ || pair.bound <= drop_below)
+        dropped += pair.bound;
+      else
+        kept[count++] = pair;
+    }
+    kept.resize(count);
+    // Each kept pair is integrated over mid +- reach, beyond which its Gaussian bound leaves at
+    // most `truncation`.
+    const double truncation = 0.05 * absolute / static_cast<double>(std::max<std::size_t>(1, kept.size()));
+    double from = std::numeric_limits<double>::infinity(), to = -from;
+    double sharpest = sd_d;  // narrowest bump width among kept pairs
+    for (KeptPair& pair : kept) {
+      pair.reach = (std::sqrt(2.0 * std::log(std::max(1.0, pair.bound / truncation))) + 1.0) * sd_d;
+      pair.crossing = std::clamp(pair.crossing, pair.mid - pair.reach, pair.mid + pair.reach);
+      from = std::min(from, pair.mid - pair.reach);
+      to = std::max(to, pair.mid + pair.reach);
+      sharpest = std::min(sharpest, pair.width);
     }
     if (bound_only_) return {scale * dropped, 0.0};
     if (kept.empty()) return {0.0, scale * dropped};
@@ -296,7 +312,7 @@ class DistortionIntegrand {
       options.absolute_tolerance = 0.5 * absolute;
       const AdaptiveResult r = integrate_trapezoid(spread_term, from, to, 0.7 * sharpest, options);
       value = r.value;
-      error += r.error + drop_each * static_cast<double>(kept.size());
+      error += r.error + truncation * static_cast<double>(kept.size());
     } else {
       options.absolute_tolerance = 0.5 * absolute / static_cast<double>(kept.size());
       for (const KeptPair& pair : kept) {
@@ -304,14 +320,16 @@ class DistortionIntegrand {
         auto pair_term = [&](double d) {
           std::size_t low = 0, high = 0;
           const double q_max = weigh(d, pair.i, pair.j, low, high);
-          const double q_pair = exponents[pair.i] + exponents[pair.j] - 2 * q_max;
-          if (q_pair < -2 * negligible_log_ratio) return 0.0;
+          // Weights are at most 1 here (log weights <= 0), so they are exponentiated directly;
+          // below e^-700 everything is negligible.
+          const double q_i = exponents[pair.i], q_j = exponents[pair.j];
+          if (q_i + q_j - 2 * q_max < -2 * negligible_log_ratio || q_max < -700) return 0.0;
           double mass = 0;
-          for (std::size_t k = low; k <= high; ++k) {
-            const double q = exponents[k] - q_max;
-            if (q > -negligible_log_ratio) mass += std::exp(q);
-          }
-          return norm * pair.difference * pair.difference * std::exp(q_pair + q_max) / mass;
+          for (std::size_t k = low; k <= high; ++k)
+            if (exponents[k] > q_max - negligible_log_ratio) mass += exponents[k] = std::exp(exponents[k]);
+            else exponents[k] = 0;
+          return norm * pair.difference * pair.difference * exponents[pair.i] * exponents[pair.j] /
+                 mass;
         };
         // A pair near the drop threshold needs few digits: start coarser.
         options.initial_level = pair.bound < 1e4 * options.absolute_tolerance ? -1 : 0;
@@ -319,7 +337,7 @@ class DistortionIntegrand {
             pair_term, pair.crossing, pair.width, pair.mid - pair.reach, pair.mid + pair.reach,
             options);
         value += r.value;
-        error += r.error + drop_each;
+        error += r.error + truncation;
       }
     }
     return {scale * value, scale * error};
@@ -356,7 +374,7 @@ SdrResult sdr_modulo(const ModuloEncoder& encoder, const Setting& setting,
   outer.relative_tolerance = 0.9 * target;
   AdaptiveResult r;
   for (int attempt = 0; attempt < 2; ++attempt) {
-    integrand.set_inner_tolerance(0.1 * target, 0.1 * target * scale / length);
+    integrand.set_inner_tolerance(0.3 * target, 0.3 * target * scale / length);
     r = integrate_adaptive(integrand, breakpoints, outer);
     if (r.converged || scale <= 2 * r.value) break;
     scale = r.value;
