@@ -191,7 +191,6 @@ class DistortionIntegrand {
     // dropped (their bounds join the error). Each other pair is a single bump where the two
     // weights cross: integrated pair by pair with the sinh-trapezoidal rule, or, when many
     // overlapping pairs count, all at once with the uniform trapezoidal rule.
-    const double absolute = std::max(inner_relative_ * within, inner_absolute_) / scale;
     const std::size_t n = components.size();
     const double inv_two_spread = 0.5 / spread_;
     const double norm = 1.0 / std::sqrt(2.0 * M_PI * spread_);
@@ -223,6 +222,13 @@ class DistortionIntegrand {
         kept.push_back({i, j, bound, difference, mid, 0.0, crossing, width});
       }
     }
+    // The accuracy asked of this inner integral, absolute: relative to the whole integrand here
+    // (within-cell part plus the confusion, which is at least a quarter of the summed bounds for
+    // the pairs that dominate), and never finer than the outer budget needs.
+    double bound_sum = 0;
+    for (const KeptPair& pair : kept) bound_sum += pair.bound;
+    const double absolute =
+        std::max(inner_relative_ * (within / scale + 0.25 * bound_sum), inner_absolute_ / scale);
     // Drop the pairs whose bounds are below a quarter of the budget shared among all pairs.
     const double drop_below = 0.25 * absolute / static_cast<double>(kept.size());
     double dropped = 0;
@@ -358,7 +364,12 @@ SdrResult sdr_modulo(const ModuloEncoder& encoder, const Setting& setting,
   const double s2 = setting.si_noise_ratio(), sigma2 = 1.0 / setting.snr();
   const double target = options.relative_tolerance;
   DistortionIntegrand integrand(encoder, s2, sigma2);
-  const std::vector<double> breakpoints = integrand.breakpoints();
+  // f is odd (t_{-k} = -t_k for both representatives) and the source, SI and channel noise are
+  // symmetric, so (d, e) -> (-d, -e) leaves everything unchanged and H(-e) = H(e): integrate
+  // over e >= 0 and double.
+  std::vector<double> breakpoints{0.0};
+  for (double point : integrand.breakpoints())
+    if (point > 0) breakpoints.push_back(point);
   const double length = breakpoints.back() - breakpoints.front();
   AdaptiveOptions outer;
   outer.max_panels = options.max_panels;
@@ -367,19 +378,21 @@ SdrResult sdr_modulo(const ModuloEncoder& encoder, const Setting& setting,
   // it sets the absolute scale of the inner tolerances.
   outer.relative_tolerance = 1e-2;
   integrand.set_bound_only();
-  double scale = integrate_adaptive(integrand, breakpoints, outer).value;
+  double scale = 2 * integrate_adaptive(integrand, breakpoints, outer).value;
   // Pass 2: inner errors may add up to a tenth of the target over the whole e-range. The bound
   // may overstate the distortion; if that leaves the inner errors too large, pass 2 runs again
   // on the scale it found.
   outer.relative_tolerance = 0.9 * target;
   AdaptiveResult r;
   for (int attempt = 0; attempt < 2; ++attempt) {
-    integrand.set_inner_tolerance(0.3 * target, 0.3 * target * scale / length);
+    integrand.set_inner_tolerance(0.3 * target, 0.3 * target * 0.5 * scale / length);
     r = integrate_adaptive(integrand, breakpoints, outer);
-    if (r.converged || scale <= 2 * r.value) break;
-    scale = r.value;
+    if (r.converged || scale <= 4 * r.value) break;
+    scale = 2 * r.value;
   }
 
+  r.value *= 2;
+  r.error *= 2;
   SdrResult result;
   result.distortion = r.value;
   result.sdr = 1.0 / r.value;
