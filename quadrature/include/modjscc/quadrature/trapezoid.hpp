@@ -27,12 +27,15 @@ struct TrapezoidOptions {
 namespace detail {
 
 // |T(h) - T(2h)| is the error of T(2h). Once convergence is geometric, halving the step squares
-// the relative error; as in QUADPACK we claim only the power 1.5, with a factor 10 of safety:
-// T(h) is off by at most difference * min(1, 10 sqrt(difference/|T|)).
+// the relative error. Where the two already agree to 1e-3 (the asymptotic regime), T(h) is
+// taken to be off by 10 difference^2/|T|; before that, as in QUADPACK, only the power 1.5 is
+// claimed: difference * min(1, 10 sqrt(difference/|T|)).
 inline double halving_error(double refined, double previous) {
   const double difference = std::abs(refined - previous);
   if (difference == 0) return 0;
-  return difference * std::min(1.0, 10.0 * std::sqrt(difference / std::abs(refined)));
+  const double relative = difference / std::abs(refined);
+  if (relative < 1e-3) return 10.0 * difference * relative;
+  return difference * std::min(1.0, 10.0 * std::sqrt(relative));
 }
 
 inline bool meets(const AdaptiveResult& r, const TrapezoidOptions& options) {
@@ -40,10 +43,10 @@ inline bool meets(const AdaptiveResult& r, const TrapezoidOptions& options) {
                              options.absolute_tolerance);
 }
 
-/// sinh and cosh on the finest grid s = k * 0.7 / 2^max_level, k = 0 .. s_max / step.
+/// sinh and cosh on the finest grid s = k * 0.5 / 2^max_level, k = 0 .. s_max / step.
 struct SinhTable {
   static constexpr int max_level = 7;
-  static constexpr double coarsest_step = 0.7;
+  static constexpr double coarsest_step = 0.5;
   static constexpr double s_max = 7.0;  // scale * sinh(7) = 548 scales: beyond any reach
   std::vector<double> sinh_values, cosh_values;
   SinhTable();
@@ -83,7 +86,7 @@ AdaptiveResult integrate_trapezoid(const F& f, double lower, double upper, doubl
 }
 
 /// The integral of f over [lower, upper] (lower <= centre <= upper) with nodes
-/// centre + scale*sinh(k h), h = 0.7 / 2^level, halving h until the estimate meets the tolerance.
+/// centre + scale*sinh(k h), h = 0.5 / 2^level, halving h until the estimate meets the tolerance.
 template <class F>
 AdaptiveResult integrate_sinh_trapezoid(const F& f, double centre, double scale, double lower,
                                         double upper, const TrapezoidOptions& options) {
