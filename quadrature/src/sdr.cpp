@@ -291,32 +291,56 @@ class DistortionIntegrand {
     options.relative_tolerance = inner_relative_;
     double value = 0, error = dropped;
     if (joint_cost < pairwise_cost) {
-      // sum_k p_k (mu_k - mubar)^2 at d.
-      auto spread_term = [&](double d) {
-        std::size_t low = 0, high = 0;
-        const std::size_t nearest = static_cast<std::size_t>(
-            std::lower_bound(components.begin(), components.end(), d,
-                             [](const Component& c, double x) { return c.centre < x; }) -
-            components.begin());
-        const std::size_t start = std::min(nearest, n - 1);
-        const double q_max = weigh(d, start, start, low, high);
-        double mass = 0, first = 0;
-        for (std::size_t k = low; k <= high; ++k) {
-          const double q = exponents[k] - q_max;
-          exponents[k] = q > -negligible_log_ratio ? std::exp(q) : 0.0;
-          mass += exponents[k];
-          first += exponents[k] * components[k].mean;
+      // sum_k p_k (mu_k - mubar)^2 on a uniform grid of d. Each component's Gaussian follows a
+      // two-multiplication recurrence outwards from its centre (no exp per node), and the
+      // spread is accumulated about the mean of the nearest component (no cancellation).
+      auto spread_on_grid = [&](double first, double step, long nodes, double* values) {
+        thread_local std::vector<double> mass, moment1, moment2, pivot;  // per node
+        for (auto* v : {&mass, &moment1, &moment2, &pivot}) v->assign(static_cast<std::size_t>(nodes), 0.0);
+        std::size_t nearest = 0;
+        for (long m = 0; m < nodes; ++m) {
+          const double d = first + static_cast<double>(m) * step;
+          while (nearest + 1 < n && std::abs(components[nearest + 1].centre - d) <
+                                        std::abs(components[nearest].centre - d))
+            ++nearest;
+          pivot[m] = components[nearest].mean;
         }
-        const double mean = first / mass;
-        double spread = 0;
-        for (std::size_t k = low; k <= high; ++k) {
-          const double deviation = components[k].mean - mean;
-          spread += exponents[k] * deviation * deviation;
+        const double decay = std::exp(-step * step / spread_);
+        for (const Component& c : components) {
+          const long start = std::clamp(static_cast<long>(std::lround((c.centre - first) / step)),
+                                        0L, nodes - 1);
+          const double offset = first + static_cast<double>(start) * step - c.centre;
+          const double peak = std::exp(c.log_weight - offset * offset * inv_two_spread);
+          auto accumulate = [&](long m, double weight) {
+            const double deviation = c.mean - pivot[m];
+            mass[m] += weight;
+            moment1[m] += weight * deviation;
+            moment2[m] += weight * deviation * deviation;
+          };
+          for (int direction : {+1, -1}) {
+            double weight = peak;
+            double ratio = std::exp(-(2.0 * direction * offset * step + step * step) * inv_two_spread);
+            long m = start;
+            if (direction < 0) {
+              if (m == 0) continue;
+              weight *= ratio;
+              ratio *= decay;
+              --m;
+            }
+            for (; m >= 0 && m < nodes && weight > 1e-300; m += direction) {
+              accumulate(m, weight);
+              weight *= ratio;
+              ratio *= decay;
+            }
+          }
         }
-        return norm * std::exp(q_max) * spread;
+        for (long m = 0; m < nodes; ++m)
+          values[m] = mass[m] > 0
+                          ? norm * std::max(0.0, moment2[m] - moment1[m] * moment1[m] / mass[m])
+                          : 0.0;
       };
       options.absolute_tolerance = 0.5 * absolute;
-      const AdaptiveResult r = integrate_trapezoid(spread_term, from, to, 0.7 * sharpest, options);
+      const AdaptiveResult r = integrate_trapezoid(spread_on_grid, from, to, 0.7 * sharpest, options);
       value = r.value;
       error += r.error + truncation * static_cast<double>(kept.size());
     } else {

@@ -55,21 +55,28 @@ struct SinhTable {
 
 }  // namespace detail
 
-/// The integral of f over [lower, upper] with uniform nodes, step `coarsest_step`/2^level,
-/// halved (at most 7 times past the initial level) until the error estimate meets the tolerance.
-template <class F>
-AdaptiveResult integrate_trapezoid(const F& f, double lower, double upper, double coarsest_step,
-                                   const TrapezoidOptions& options) {
+/// The integral over [lower, upper] with uniform nodes, step `coarsest_step`/2^level, halved
+/// (at most 7 times past the initial level) until the error estimate meets the tolerance.
+/// `grid(first, step, count, values)` fills values[i] with the integrand at first + i*step: the
+/// integrand is evaluated a whole grid at a time, so it can use recurrences along the grid.
+template <class Grid>
+AdaptiveResult integrate_trapezoid(const Grid& grid, double lower, double upper,
+                                   double coarsest_step, const TrapezoidOptions& options) {
   AdaptiveResult result;
   const double step0 = std::ldexp(coarsest_step, -options.initial_level);
   long intervals = std::max(2L, static_cast<long>(std::ceil((upper - lower) / step0)));
   double step = (upper - lower) / static_cast<double>(intervals);
-  double sum = 0.5 * (f(lower) + f(upper));
-  for (long k = 1; k < intervals; ++k) sum += f(lower + static_cast<double>(k) * step);
+  thread_local std::vector<double> values;
+  values.resize(static_cast<std::size_t>(intervals) + 1);
+  grid(lower, step, intervals + 1, values.data());
+  double sum = 0.5 * (values[0] + values[intervals]);
+  for (long k = 1; k < intervals; ++k) sum += values[k];
   result.evaluations = intervals + 1;
   double estimate = sum * step;
   for (int level = 1; level <= 7; ++level) {
-    for (long k = 0; k < intervals; ++k) sum += f(lower + (static_cast<double>(k) + 0.5) * step);
+    values.resize(static_cast<std::size_t>(intervals));
+    grid(lower + 0.5 * step, step, intervals, values.data());  // the midpoints
+    for (long k = 0; k < intervals; ++k) sum += values[k];
     result.evaluations += intervals;
     intervals *= 2;
     step *= 0.5;
