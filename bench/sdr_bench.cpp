@@ -16,8 +16,8 @@ using modjscc::Setting;
 void BM_Sdr(benchmark::State& state) {
   const double snr_db = static_cast<double>(state.range(0));
   const double pz = 1.0 / static_cast<double>(state.range(1));
-  const ModuloEncoder encoder = state.range(2) == 0 ? ModuloEncoder(0.0, 1.6, 2.2)
-                                                    : ModuloEncoder(0.75, -1.18, 3.2);
+  const ModuloEncoder encoder =
+      state.range(2) == 0 ? ModuloEncoder(0.0, 1.6, 2.2) : ModuloEncoder(0.75, -1.18, 3.2);
   const int threads = static_cast<int>(state.range(3));
   omp_set_num_threads(threads);
   modjscc::quadrature::SdrOptions options;

@@ -21,9 +21,10 @@ void run_example() {
       {"Chen-Tuncel (3.2, 0.75, -1.18)", ModuloEncoder(0.75, -1.18, 3.2, Representative::centroid)},
       {"Kochman-Zamir (delta 2.25, gamma 1.05)", ModuloEncoder(0.0, 1.05, 2 * 2.25 / 1.05)},
   };
-  std::printf("modjscc example: the paper's Fig. 2 setting, SI correlation rho_c = %.2f "
-              "(P_Z/P_X = %.6f), SNR = %.1f dB\n\n",
-              rho_c, setting.si_noise_ratio(), snr_db);
+  std::printf(
+      "modjscc example: the paper's Fig. 2 setting, SI correlation rho_c = %.2f "
+      "(P_Z/P_X = %.6f), SNR = %.1f dB\n\n",
+      rho_c, setting.si_noise_ratio(), snr_db);
   std::printf("  %-40s %-14s %-10s %-10s %s\n", "scheme", "representative", "E[A^2]", "SDR (dB)",
               "error bound (dB)");
   for (const Row& row : rows) {
@@ -31,12 +32,15 @@ void run_example() {
     const ModuloEncoder unit = row.encoder.scaled(1.0 / std::sqrt(power));
     const auto result = quadrature::sdr_modulo(unit, setting);
     std::printf("  %-40s %-14s %-10.6f %-10.6f %.1e   (scaled to E[A^2] = 1)\n", row.name,
-                to_string(row.encoder.representative()).c_str(), power,
-                10 * std::log10(result.sdr), 10 * std::log10(1 + result.relative_error_estimate));
+                to_string(row.encoder.representative()).c_str(), power, 10 * std::log10(result.sdr),
+                10 * std::log10(1 + result.relative_error_estimate));
   }
-  std::printf("  %-40s %-14s %-10s %-10.6f\n", "linear (Scheme 2)", "-", "1", 10 * std::log10(sdr_linear(setting)));
-  std::printf("  %-40s %-14s %-10s %-10.6f\n", "two-sided bound", "-", "-", 10 * std::log10(sdr_two_sided(setting)));
-  std::printf("  %-40s %-14s %-10s %-10.6f\n", "no side information", "-", "-", 10 * std::log10(sdr_no_si(setting)));
+  std::printf("  %-40s %-14s %-10s %-10.6f\n", "linear (Scheme 2)", "-", "1",
+              10 * std::log10(sdr_linear(setting)));
+  std::printf("  %-40s %-14s %-10s %-10.6f\n", "two-sided bound", "-", "-",
+              10 * std::log10(sdr_two_sided(setting)));
+  std::printf("  %-40s %-14s %-10s %-10.6f\n", "no side information", "-", "-",
+              10 * std::log10(sdr_no_si(setting)));
 }
 
 void add_example_command(CLI::App& app) {

@@ -9,8 +9,9 @@
 #include "version.hpp"
 
 int main(int argc, char** argv) {
-  CLI::App app{"modjscc: optimized modulo JSCC encoders with receiver side information, and "
-               "LQG control-cost bounds"};
+  CLI::App app{
+      "modjscc: optimized modulo JSCC encoders with receiver side information, and "
+      "LQG control-cost bounds"};
   app.set_version_flag("--version", modjscc::cli::version_line());
   app.require_subcommand(0, 1);
   modjscc::cli::add_sdr_command(app);

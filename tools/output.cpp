@@ -1,10 +1,11 @@
 #include "output.hpp"
 
+#include <unistd.h>
+
 #include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <stdexcept>
-#include <unistd.h>
 
 namespace modjscc::cli {
 

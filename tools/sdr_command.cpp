@@ -108,11 +108,11 @@ std::vector<SdrPoint> read_points(const std::string& path, bool normalize) {
     try {
       const auto fields = split_csv(line);
       if (fields.size() != header.size())
-        throw std::invalid_argument("has " + std::to_string(fields.size()) + " fields, header has " +
-                                    std::to_string(header.size()));
+        throw std::invalid_argument("has " + std::to_string(fields.size()) +
+                                    " fields, header has " + std::to_string(header.size()));
       auto value = [&](long i) { return parse_number(fields[i], header[i]); };
-      const Representative rep =
-          representative < 0 ? Representative::lattice : parse_representative(fields[representative]);
+      const Representative rep = representative < 0 ? Representative::lattice
+                                                    : parse_representative(fields[representative]);
       points.push_back({Setting::from_snr_db(value(px), value(pz), value(snr_db)),
                         ModuloEncoder(value(alpha), value(beta), value(delta), rep), normalize});
     } catch (const std::invalid_argument& error) {
@@ -139,10 +139,11 @@ void print_summary(const Record& r, bool si_from_correlation) {
       << " representative, alpha = " << num("alpha") << ", beta = " << num("beta")
       << ", Delta = " << num("delta") << "\n"
       << "  power E[A^2]    " << num("power")
-      << (std::get<bool>(get("admissible")) ? "  (admissible)" : "  (NOT admissible: > 1; see --normalize)")
+      << (std::get<bool>(get("admissible")) ? "  (admissible)"
+                                            : "  (NOT admissible: > 1; see --normalize)")
       << "\n"
-      << "  SDR             " << num("sdr") << "  (" << num("sdr_db") << " dB), error <= "
-      << num("error_estimate") << "\n"
+      << "  SDR             " << num("sdr") << "  (" << num("sdr_db")
+      << " dB), error <= " << num("error_estimate") << "\n"
       << "  distortion      " << num("distortion") << "\n"
       << "  linear scheme   " << num("sdr_linear") << "  (" << to_db(num("sdr_linear")) << " dB)\n"
       << "  two-sided bound " << num("sdr_two_sided") << "  (" << to_db(num("sdr_two_sided"))
@@ -175,7 +176,7 @@ void run_sdr(const SdrFlags& flags) {
                                 si_noise_ratio_from_correlation(flags.si_correlation);
     const Setting setting(flags.px, pz, snr);
     const ModuloEncoder encoder(flags.alpha, flags.beta, flags.delta,
-                            parse_representative(flags.representative));
+                                parse_representative(flags.representative));
     record = sdr_record({setting, encoder, flags.normalize}, flags.tolerance);
   } catch (const invalid_parameter& error) {
     rethrow_as_flag(error);
@@ -196,8 +197,9 @@ void run_sdr(const SdrFlags& flags) {
 void add_sdr_command(CLI::App& app) {
   auto flags = std::make_shared<SdrFlags>();
   CLI::App* sdr = app.add_subcommand(
-      "sdr", "SDR of a modulo encoder f(x) = alpha*(x - [x]_Delta) + beta*[x]_Delta applied to "
-             "X/sqrt(P_X), with the exact MMSE decoder E[X|B,Y]");
+      "sdr",
+      "SDR of a modulo encoder f(x) = alpha*(x - [x]_Delta) + beta*[x]_Delta applied to "
+      "X/sqrt(P_X), with the exact MMSE decoder E[X|B,Y]");
   auto* snr_db = sdr->add_option("--snr-db", flags->snr_db, "channel SNR in dB");
   auto* snr = sdr->add_option("--snr", flags->snr, "channel SNR, linear (instead of --snr-db)");
   snr_db->excludes(snr);
@@ -208,7 +210,8 @@ void add_sdr_command(CLI::App& app) {
   pz->excludes(rho);
   auto* alpha = sdr->add_option("--alpha", flags->alpha, "coefficient of the cell representative");
   auto* beta = sdr->add_option("--beta", flags->beta, "coefficient of the modulo residual");
-  auto* delta = sdr->add_option("--delta", flags->delta, "cell width Delta > 0 (normalized source)");
+  auto* delta =
+      sdr->add_option("--delta", flags->delta, "cell width Delta > 0 (normalized source)");
   sdr->add_option("--representative", flags->representative,
                   "cell representative: lattice (t_k = k Delta, the paper's formula) or centroid "
                   "(Gaussian centroid, the authors' code)")
@@ -216,7 +219,8 @@ void add_sdr_command(CLI::App& app) {
       ->capture_default_str();
   sdr->add_flag("--normalize", flags->normalize, "rescale (alpha, beta) to unit power E[A^2] = 1");
   sdr->add_flag("--json", flags->json, "print one JSON object instead of the summary");
-  sdr->add_option("--relative-tolerance", flags->tolerance, "requested relative accuracy of the SDR")
+  sdr->add_option("--relative-tolerance", flags->tolerance,
+                  "requested relative accuracy of the SDR")
       ->capture_default_str();
   auto* input = sdr->add_option("--input", flags->input,
                                 "CSV of points (header snr_db,px,pz,alpha,beta,delta"
@@ -225,8 +229,7 @@ void add_sdr_command(CLI::App& app) {
   for (auto* option : {snr_db, snr, pz, rho, alpha, beta, delta}) option->excludes(input);
   sdr->callback([flags, sdr, snr_db, snr, pz, rho, alpha, beta, delta, input] {
     if (input->count() == 0) {
-      if (snr_db->count() + snr->count() == 0)
-        throw CLI::RequiredError("--snr-db or --snr");
+      if (snr_db->count() + snr->count() == 0) throw CLI::RequiredError("--snr-db or --snr");
       if (pz->count() + rho->count() == 0) throw CLI::RequiredError("--pz or --si-correlation");
       for (auto* option : {alpha, beta, delta})
         if (option->count() == 0) throw CLI::RequiredError(option->get_name());

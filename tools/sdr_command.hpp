@@ -17,7 +17,8 @@ struct SdrPoint {
 };
 
 /// The record of `modjscc sdr --json`: snr_db, px, pz, representative, alpha, beta, delta,
-/// power, admissible, sdr, sdr_db, distortion, error_estimate, sdr_linear, sdr_two_sided, sdr_no_si.
+/// power, admissible, sdr, sdr_db, distortion, error_estimate, sdr_linear, sdr_two_sided,
+/// sdr_no_si.
 Record sdr_record(const SdrPoint& point, double relative_tolerance);
 
 /// Registers the `sdr` subcommand on `app`.

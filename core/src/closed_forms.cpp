@@ -4,7 +4,9 @@
 
 namespace modjscc {
 
-double sdr_no_si(const Setting& setting) { return 1.0 + setting.snr(); }
+double sdr_no_si(const Setting& setting) {
+  return 1.0 + setting.snr();
+}
 
 double sdr_two_sided(const Setting& setting) {
   return (1.0 + setting.px() / setting.pz()) * (1.0 + setting.snr());

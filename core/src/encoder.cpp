@@ -18,10 +18,11 @@ Representative parse_representative(const std::string& text) {
                               "' is not one of the valid values {lattice, centroid}");
 }
 
-double modulo(double x, double delta) { return x - delta * std::nearbyint(x / delta); }
+double modulo(double x, double delta) {
+  return x - delta * std::nearbyint(x / delta);
+}
 
-ModuloEncoder::ModuloEncoder(double alpha, double beta, double delta,
-                             Representative representative)
+ModuloEncoder::ModuloEncoder(double alpha, double beta, double delta, Representative representative)
     : alpha_(require_finite("alpha", alpha)),
       beta_(require_finite("beta", beta)),
       delta_(require_positive("delta", delta)),

@@ -18,8 +18,8 @@ std::string format_number(double value) {
 }
 
 invalid_parameter::invalid_parameter(std::string name, double value, std::string valid_range)
-    : std::invalid_argument(name + " = " + format_number(value) +
-                            " is outside the valid range " + valid_range),
+    : std::invalid_argument(name + " = " + format_number(value) + " is outside the valid range " +
+                            valid_range),
       name_(std::move(name)),
       value_(value),
       valid_range_(std::move(valid_range)) {}
@@ -41,7 +41,8 @@ double require_non_negative(const char* name, double value) {
 
 double require_open_interval(const char* name, double value, double low, double high) {
   if (!(std::isfinite(value) && value > low && value < high))
-    throw invalid_parameter(name, value, "(" + format_number(low) + ", " + format_number(high) + ")");
+    throw invalid_parameter(name, value,
+                            "(" + format_number(low) + ", " + format_number(high) + ")");
   return value;
 }
 

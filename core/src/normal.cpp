@@ -9,7 +9,9 @@ namespace {
 
 // Boost promotes double to long double inside erfc by default: slower, and not needed here.
 using erfc_policy = boost::math::policies::policy<boost::math::policies::promote_double<false>>;
-double erfc(double x) { return boost::math::erfc(x, erfc_policy()); }
+double erfc(double x) {
+  return boost::math::erfc(x, erfc_policy());
+}
 
 constexpr double log_sqrt_2pi = 0.91893853320467274178;
 constexpr double inv_sqrt2 = 0.70710678118654752440;
@@ -30,9 +32,13 @@ double log_cdf_asymptotic(double x) {
 
 }  // namespace
 
-double log_pdf(double x) { return -0.5 * x * x - log_sqrt_2pi; }
+double log_pdf(double x) {
+  return -0.5 * x * x - log_sqrt_2pi;
+}
 
-double pdf(double x) { return std::exp(log_pdf(x)); }
+double pdf(double x) {
+  return std::exp(log_pdf(x));
+}
 
 double log_cdf(double x) {
   if (std::isnan(x)) return x;
@@ -66,8 +72,8 @@ double log_interval_mass(double a, double b) {
     return log_pb + log1m_exp(log_cdf(a) - log_pb);
   }
   // a < 0 < b: 1 - Phi(a) - Q(b), both terms at most 1/2, no cancellation.
-  const double outside = 0.5 * erfc(-a * inv_sqrt2) +
-                         (b == infinity ? 0.0 : 0.5 * erfc(b * inv_sqrt2));
+  const double outside =
+      0.5 * erfc(-a * inv_sqrt2) + (b == infinity ? 0.0 : 0.5 * erfc(b * inv_sqrt2));
   return std::log1p(-outside);
 }
 

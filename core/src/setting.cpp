@@ -6,9 +6,13 @@
 
 namespace modjscc {
 
-double from_db(double db) { return std::pow(10.0, require_finite("snr_db", db) / 10.0); }
+double from_db(double db) {
+  return std::pow(10.0, require_finite("snr_db", db) / 10.0);
+}
 
-double to_db(double ratio) { return 10.0 * std::log10(ratio); }
+double to_db(double ratio) {
+  return 10.0 * std::log10(ratio);
+}
 
 double si_noise_ratio_from_correlation(double rho_c) {
   require_open_interval("si_correlation", rho_c, 0.0, 1.0);
@@ -16,7 +20,8 @@ double si_noise_ratio_from_correlation(double rho_c) {
 }
 
 Setting::Setting(double px, double pz, double snr)
-    : px_(require_positive("px", px)), pz_(require_positive("pz", pz)),
+    : px_(require_positive("px", px)),
+      pz_(require_positive("pz", pz)),
       snr_(require_positive("snr", snr)) {
   if (!std::isfinite(pz_ / px_) || pz_ / px_ == 0.0)
     throw invalid_parameter("pz/px", pz_ / px_, "(0, inf), representable");

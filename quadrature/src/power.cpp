@@ -13,8 +13,8 @@ double encoder_power(const ModuloEncoder& encoder) {
   for (const Cell& cell : encoder.cells_covering(-support, support)) {
     const auto moments = normal::truncated_moments(cell.lower, cell.upper);
     const double mean_output = cell.offset + beta * moments.mean;
-    power += std::exp(moments.log_mass) *
-             (mean_output * mean_output + beta * beta * moments.variance);
+    power +=
+        std::exp(moments.log_mass) * (mean_output * mean_output + beta * beta * moments.variance);
   }
   return power;
 }

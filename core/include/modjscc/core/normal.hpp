@@ -19,7 +19,9 @@ double pdf(double x);
 /// log Phi(x), accurate for every finite x (asymptotic series below x = -36).
 double log_cdf(double x);
 /// log Q(x) = log(1 - Phi(x)).
-inline double log_survival(double x) { return log_cdf(-x); }
+inline double log_survival(double x) {
+  return log_cdf(-x);
+}
 /// log(Phi(b) - Phi(a)) for a < b (either may be infinite), without cancellation.
 double log_interval_mass(double a, double b);
 /// log(1 - exp(t)) for t < 0, accurate near 0 and for large |t|.

@@ -28,8 +28,8 @@ struct Sample {
 struct AdaptiveOptions {
   double relative_tolerance = 1e-10;  ///< stop when error <= max(relative * |value|, absolute)
   double absolute_tolerance = 0.0;
-  int max_panels = 4096;   ///< give up refining past this many panels (converged = false)
-  bool parallel = false;   ///< evaluate panels with OpenMP
+  int max_panels = 4096;  ///< give up refining past this many panels (converged = false)
+  bool parallel = false;  ///< evaluate panels with OpenMP
 };
 
 struct AdaptiveResult {
@@ -88,7 +88,8 @@ inline Panel kronrod_panel(double lower, double upper, const Sample* samples) {
   for (std::size_t i = 0; i < 21; ++i)
     spread += rule.kronrod_weights[i] * std::abs(samples[i].value - mean);
   double error = std::abs(kronrod - gauss);
-  if (spread > 0 && error > 0) error = spread * std::min(1.0, std::pow(200.0 * error / spread, 1.5));
+  if (spread > 0 && error > 0)
+    error = spread * std::min(1.0, std::pow(200.0 * error / spread, 1.5));
   const double rounding = 50 * std::numeric_limits<double>::epsilon() * std::abs(kronrod);
   return {lower, upper, half * kronrod, half * (std::max(error, rounding) + inner)};
 }
@@ -143,8 +144,8 @@ AdaptiveResult integrate_adaptive(const F& f, std::vector<double> breakpoints,
     result.value = value;
     result.error = error;
     result.panels = static_cast<int>(panels.size());
-    const double target = std::max(options.relative_tolerance * std::abs(value),
-                                   options.absolute_tolerance);
+    const double target =
+        std::max(options.relative_tolerance * std::abs(value), options.absolute_tolerance);
     if (!(error > target)) {
       result.converged = true;
       return result;
@@ -163,8 +164,7 @@ AdaptiveResult integrate_adaptive(const F& f, std::vector<double> breakpoints,
         kept.push_back(panel);
       }
     }
-    if (pending.empty() ||
-        static_cast<long>(kept.size() + pending.size()) > options.max_panels)
+    if (pending.empty() || static_cast<long>(kept.size() + pending.size()) > options.max_panels)
       return result;  // not converged: error and value stand as the best available
     panels.swap(kept);
   }

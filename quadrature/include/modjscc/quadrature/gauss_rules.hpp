@@ -28,7 +28,8 @@ double integrate_gauss_legendre(const F& f, double a, double b, int n) {
   const GaussRule& rule = gauss_legendre(n);
   const double half = 0.5 * (b - a), mid = 0.5 * (a + b);
   double sum = 0.0;
-  for (std::size_t i = 0; i < rule.nodes.size(); ++i) sum += rule.weights[i] * f(mid + half * rule.nodes[i]);
+  for (std::size_t i = 0; i < rule.nodes.size(); ++i)
+    sum += rule.weights[i] * f(mid + half * rule.nodes[i]);
   return half * sum;
 }
 

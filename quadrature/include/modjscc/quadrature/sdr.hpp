@@ -21,20 +21,20 @@ struct SdrOptions {
 };
 
 enum class SdrStatus {
-  converged,      ///< error_estimate meets the requested tolerance
-  max_panels,     ///< the refinement budget ran out; the value is the best available
+  converged,   ///< error_estimate meets the requested tolerance
+  max_panels,  ///< the refinement budget ran out; the value is the best available
 };
 
 std::string to_string(SdrStatus status);
 
 /// Result with status, as in Ceres' Solver::Summary.
 struct SdrResult {
-  double sdr = 0;             ///< P_X / D
-  double distortion = 0;      ///< D = E[(X - E[X|B,Y])^2], in units of P_X
-  double error_estimate = 0;  ///< bound on |sdr - exact SDR| (linear units)
+  double sdr = 0;                      ///< P_X / D
+  double distortion = 0;               ///< D = E[(X - E[X|B,Y])^2], in units of P_X
+  double error_estimate = 0;           ///< bound on |sdr - exact SDR| (linear units)
   double relative_error_estimate = 0;  ///< error_estimate / sdr
-  long evaluations = 0;       ///< outer integrand evaluations
-  int panels = 0;             ///< outer panels at the end
+  long evaluations = 0;                ///< outer integrand evaluations
+  int panels = 0;                      ///< outer panels at the end
   SdrStatus status = SdrStatus::converged;
 };
 

@@ -39,8 +39,8 @@ inline double halving_error(double refined, double previous) {
 }
 
 inline bool meets(const AdaptiveResult& r, const TrapezoidOptions& options) {
-  return r.error <= std::max(options.relative_tolerance * std::abs(r.value),
-                             options.absolute_tolerance);
+  return r.error <=
+         std::max(options.relative_tolerance * std::abs(r.value), options.absolute_tolerance);
 }
 
 /// sinh and cosh on the finest grid s = k * 0.5 / 2^max_level, k = 0 .. s_max / step.

@@ -1,0 +1,265 @@
+#include "cell_confusion.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "modjscc/quadrature/trapezoid.hpp"
+
+// The integrand in d is sum_k p_k (mu_k - mubar)^2 = sum_{i<j} (mu_i - mu_j)^2 p_i p_j / p with
+// p_k = a_k N(d; c_k, S) and p = sum_k p_k: exactly a sum over pairs of cells. Since
+// p_i p_j / p <= sqrt(p_i p_j) / 2, pair (i, j) contributes at most
+//   B_ij = (mu_i - mu_j)^2 sqrt(a_i a_j) exp(-gap^2/(8 S)) / 2,  spread as N(d; midpoint, S)
+// (and less when another cell lies between them). Pairs whose bounds are negligible are
+// dropped, their bounds joining the error. Each other pair is one bump where the two weights
+// cross, of width ~ 2S/gap with exponential tails: integrated pair by pair with the
+// sinh-trapezoidal rule, or, when many overlapping pairs count, all at once with the uniform
+// trapezoidal rule, whose Gaussians follow a recurrence along the grid.
+
+namespace modjscc::quadrature::detail {
+namespace {
+
+constexpr double negligible_log_ratio = 46.0;  // terms below e^-46 of the largest are skipped
+constexpr double inv_sqrt_2pi = 0.39894228040143267794;
+
+// A pair of cells, the bound on its contribution, and where its bump lies in d.
+struct PairBound {
+  std::size_t i, j;
+  double bound;       // upper bound of its contribution
+  double difference;  // mu_i - mu_j
+  double mid, reach;  // it is integrated over mid +- reach
+  double crossing;    // where the two posteriors cross
+  double width;       // scale of the bump there
+};
+
+// log of the bound on integral p_i p_j / p: sqrt(p_i p_j)/2, and p_i p_j / p_k for a cell k
+// between them, which integrates to (a_i a_j / a_k) exp(-(c_k - c_i)(c_j - c_k)/S) (the pair's
+// neighbours and the middle cell are the candidates worth trying).
+double log_pair_bound(const std::vector<CellComponent>& c, std::size_t i, std::size_t j,
+                      double spread) {
+  const double gap = c[j].centre - c[i].centre;
+  double log_bound = 0.5 * (c[i].log_weight + c[j].log_weight) - gap * gap / (8.0 * spread) - M_LN2;
+  for (std::size_t k : {i + 1, (i + j) / 2, j - 1}) {
+    if (k <= i || k >= j) continue;
+    log_bound =
+        std::min(log_bound, c[i].log_weight + c[j].log_weight - c[k].log_weight -
+                                (c[k].centre - c[i].centre) * (c[j].centre - c[k].centre) / spread);
+  }
+  return log_bound;
+}
+
+// The log weights log p_k(d) of the cells near d, walking outwards from [low, high]: cells are
+// sorted by centre and their log weights are <= 0, so the first one below the running maximum
+// minus 46 on Gaussian distance alone ends the walk.
+struct NearbyWeights {
+  const std::vector<CellComponent>& cells;
+  double inv_two_spread;
+  std::vector<double>& exponents;  // log p_k(d) for k in [first, last]
+  std::size_t first = 0, last = 0;
+  double max = 0;
+
+  void at(double d, std::size_t low, std::size_t high) {
+    auto exponent = [&](std::size_t k) {
+      const double offset = d - cells[k].centre;
+      return cells[k].log_weight - offset * offset * inv_two_spread;
+    };
+    max = -std::numeric_limits<double>::infinity();
+    for (std::size_t k = low; k <= high; ++k) max = std::max(max, exponents[k] = exponent(k));
+    auto reachable = [&](std::size_t k) {
+      const double offset = d - cells[k].centre;
+      return -offset * offset * inv_two_spread >= max - negligible_log_ratio;
+    };
+    while (low > 0 && reachable(low - 1)) {
+      --low;
+      max = std::max(max, exponents[low] = exponent(low));
+    }
+    while (high + 1 < cells.size() && reachable(high + 1)) {
+      ++high;
+      max = std::max(max, exponents[high] = exponent(high));
+    }
+    first = low;
+    last = high;
+  }
+};
+
+// sum_k p_k (mu_k - mubar)^2 on the grid first + m*step, m < nodes. Each cell's Gaussian follows
+// a two-multiplication recurrence outwards from its centre (no exp per node), and the spread is
+// accumulated about the mean of the cell nearest each node (no cancellation).
+void spread_on_grid(const std::vector<CellComponent>& cells, double spread, double first,
+                    double step, long nodes, double* values) {
+  thread_local std::vector<double> mass, moment1, moment2, pivot;  // per node
+  for (auto* v : {&mass, &moment1, &moment2, &pivot})
+    v->assign(static_cast<std::size_t>(nodes), 0.0);
+  std::size_t nearest = 0;
+  for (long m = 0; m < nodes; ++m) {
+    const double d = first + static_cast<double>(m) * step;
+    while (nearest + 1 < cells.size() &&
+           std::abs(cells[nearest + 1].centre - d) < std::abs(cells[nearest].centre - d))
+      ++nearest;
+    pivot[m] = cells[nearest].mean;
+  }
+  const double inv_two_spread = 0.5 / spread;
+  const double decay = std::exp(-step * step / spread);
+  for (const CellComponent& c : cells) {
+    const long start =
+        std::clamp(static_cast<long>(std::lround((c.centre - first) / step)), 0L, nodes - 1);
+    const double offset = first + static_cast<double>(start) * step - c.centre;
+    const double peak = std::exp(c.log_weight - offset * offset * inv_two_spread);
+    for (int direction : {+1, -1}) {
+      double weight = peak;
+      double ratio = std::exp(-(2.0 * direction * offset * step + step * step) * inv_two_spread);
+      long m = start;
+      if (direction < 0) {
+        if (m == 0) continue;
+        weight *= ratio;
+        ratio *= decay;
+        --m;
+      }
+      for (; m >= 0 && m < nodes && weight > 1e-300; m += direction) {
+        const double deviation = c.mean - pivot[m];
+        mass[m] += weight;
+        moment1[m] += weight * deviation;
+        moment2[m] += weight * deviation * deviation;
+        weight *= ratio;
+        ratio *= decay;
+      }
+    }
+  }
+  const double norm = inv_sqrt_2pi / std::sqrt(spread);
+  for (long m = 0; m < nodes; ++m)
+    values[m] =
+        mass[m] > 0 ? norm * std::max(0.0, moment2[m] - moment1[m] * moment1[m] / mass[m]) : 0.0;
+}
+
+}  // namespace
+
+Sample cell_confusion(std::vector<CellComponent>& components, double spread, double within,
+                      const ConfusionOptions& options) {
+  if (components.size() < 2) return {0.0, 0.0};
+  double log_max = -std::numeric_limits<double>::infinity();
+  for (const auto& c : components) log_max = std::max(log_max, c.log_weight);
+  components.erase(std::remove_if(components.begin(), components.end(),
+                                  [&](const CellComponent& c) {
+                                    return c.log_weight < log_max - negligible_log_ratio;
+                                  }),
+                   components.end());
+  if (components.size() < 2) return {0.0, 0.0};
+  std::sort(components.begin(), components.end(),
+            [](const CellComponent& a, const CellComponent& b) { return a.centre < b.centre; });
+  // Work relative to the largest weight (log weights <= 0); `scale` restores it.
+  for (auto& c : components) c.log_weight -= log_max;
+  const double scale = std::exp(log_max);
+  const double sd = std::sqrt(spread);
+  const std::size_t n = components.size();
+  if (components.back().centre - components.front().centre <= 1e-12 * sd) {
+    // d carries no information about the cell (alpha = beta): the spread is a plain sum.
+    double mass = 0, first = 0;
+    for (const auto& c : components) {
+      mass += std::exp(c.log_weight);
+      first += std::exp(c.log_weight) * c.mean;
+    }
+    const double mean = first / mass;
+    double sum = 0;
+    for (const auto& c : components)
+      sum += std::exp(c.log_weight) * (c.mean - mean) * (c.mean - mean);
+    return {scale * sum, 0.0};
+  }
+
+  thread_local std::vector<PairBound> pairs;
+  pairs.clear();
+  double bound_sum = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t j = i + 1; j < n; ++j) {
+      const double gap = components[j].centre - components[i].centre;
+      const double difference = components[i].mean - components[j].mean;
+      const double bound =
+          difference * difference * std::exp(log_pair_bound(components, i, j, spread));
+      const double mid = 0.5 * (components[i].centre + components[j].centre);
+      const double crossing =
+          gap > 0 ? mid + spread * (components[i].log_weight - components[j].log_weight) / gap
+                  : mid;
+      const double width = gap > 0 ? std::min(2.0 * spread / gap, sd) : sd;
+      pairs.push_back({i, j, bound, difference, mid, 0.0, crossing, width});
+      bound_sum += bound;
+    }
+  }
+  if (options.bound_only) return {scale * bound_sum, 0.0};
+  // The accuracy asked, absolute: relative to the whole integrand here (the within-cell part
+  // plus the confusion, which is at least a quarter of the summed bounds of the pairs that
+  // dominate), and never finer than the outer budget needs.
+  const double absolute =
+      std::max(options.relative * (within / scale + 0.25 * bound_sum), options.absolute / scale);
+  // Drop the pairs whose bounds are below a quarter of the budget shared among all pairs.
+  const double drop_below = 0.25 * absolute / static_cast<double>(pairs.size());
+  double error = 0;
+  std::size_t kept = 0;
+  for (const PairBound& pair : pairs) {
+    if (pair.bound <= drop_below)
+      error += pair.bound;
+    else
+      pairs[kept++] = pair;
+  }
+  pairs.resize(kept);
+  if (pairs.empty()) return {0.0, scale * error};
+  // Each kept pair is integrated over mid +- reach, beyond which its Gaussian bound leaves at
+  // most `truncation`.
+  const double truncation = 0.05 * absolute / static_cast<double>(pairs.size());
+  double from = std::numeric_limits<double>::infinity(), to = -from;
+  double sharpest = sd;  // narrowest bump among the kept pairs
+  for (PairBound& pair : pairs) {
+    pair.reach = (std::sqrt(2.0 * std::log(std::max(1.0, pair.bound / truncation))) + 1.0) * sd;
+    pair.crossing = std::clamp(pair.crossing, pair.mid - pair.reach, pair.mid + pair.reach);
+    from = std::min(from, pair.mid - pair.reach);
+    to = std::max(to, pair.mid + pair.reach);
+    sharpest = std::min(sharpest, pair.width);
+  }
+  error += truncation * static_cast<double>(pairs.size());
+
+  TrapezoidOptions trapezoid;
+  trapezoid.relative_tolerance = options.relative;
+  // Two ways to the same integral; take the cheaper. Pair by pair, each bump costs ~40 nodes
+  // of the sinh rule; all at once, the uniform rule needs steps of ~0.2 of the sharpest bump.
+  const double pairwise_cost = 40.0 * static_cast<double>(pairs.size());
+  const double joint_cost = (to - from) / (0.2 * sharpest);
+  if (joint_cost < pairwise_cost) {
+    trapezoid.absolute_tolerance = 0.5 * absolute;
+    auto grid = [&](double first, double step, long nodes, double* values) {
+      spread_on_grid(components, spread, first, step, nodes, values);
+    };
+    const AdaptiveResult r = integrate_trapezoid(grid, from, to, 0.7 * sharpest, trapezoid);
+    return {scale * r.value, scale * (error + r.error)};
+  }
+  thread_local std::vector<double> exponents;
+  exponents.resize(n);
+  NearbyWeights weights{components, 0.5 / spread, exponents};
+  const double norm = inv_sqrt_2pi / sd;
+  trapezoid.absolute_tolerance = 0.5 * absolute / static_cast<double>(pairs.size());
+  double value = 0;
+  for (const PairBound& pair : pairs) {
+    // (mu_i - mu_j)^2 p_i p_j / p at d. The weights are at most 1 (log weights <= 0), so they
+    // are exponentiated directly; below e^-700 everything is negligible.
+    auto pair_term = [&](double d) {
+      weights.at(d, pair.i, pair.j);
+      const double q_i = exponents[pair.i], q_j = exponents[pair.j];
+      if (q_i + q_j - 2 * weights.max < -2 * negligible_log_ratio || weights.max < -700) return 0.0;
+      double mass = 0;
+      for (std::size_t k = weights.first; k <= weights.last; ++k) {
+        exponents[k] =
+            exponents[k] > weights.max - negligible_log_ratio ? std::exp(exponents[k]) : 0;
+        mass += exponents[k];
+      }
+      return norm * pair.difference * pair.difference * exponents[pair.i] * exponents[pair.j] /
+             mass;
+    };
+    // A pair near the drop threshold needs few digits: start coarser.
+    trapezoid.initial_level = pair.bound < 1e4 * trapezoid.absolute_tolerance ? -1 : 0;
+    const AdaptiveResult r =
+        integrate_sinh_trapezoid(pair_term, pair.crossing, pair.width, pair.mid - pair.reach,
+                                 pair.mid + pair.reach, trapezoid);
+    value += r.value;
+    error += r.error;
+  }
+  return {scale * value, scale * error};
+}
+
+}  // namespace modjscc::quadrature::detail
