@@ -46,23 +46,29 @@ struct Panel {
   double lower, upper, value, error;
 };
 
-// The G10/K21 pair on [-1, 1]: 21 Kronrod nodes, the odd-indexed ones shared with Gauss.
+// The Gauss-Kronrod pair with `points` Kronrod nodes on [-1, 1], from Boost's tables.
+constexpr int kronrod_points = 21;
+
 struct KronrodRule {
-  std::array<double, 21> nodes, kronrod_weights, gauss_weights;  // gauss weight 0 off-Gauss nodes
+  static constexpr int size = kronrod_points;
+  std::array<double, size> nodes, kronrod_weights, gauss_weights;  // gauss weight 0 off-Gauss
   KronrodRule() {
-    using Kronrod = boost::math::quadrature::gauss_kronrod<double, 21>;
-    using Gauss = boost::math::quadrature::gauss<double, 10>;
-    const auto& x = Kronrod::abscissa();  // x[0] = 0, then alternately Kronrod-only and Gauss
+    constexpr int gauss_order = (size - 1) / 2;
+    using Kronrod = boost::math::quadrature::gauss_kronrod<double, size>;
+    using Gauss = boost::math::quadrature::gauss<double, gauss_order>;
+    const auto& x = Kronrod::abscissa();  // x[0] = 0; Gauss nodes every other entry
     const auto& wk = Kronrod::weights();
     const auto& wg = Gauss::weights();
+    // With an odd Gauss order, 0 and the even entries are Gauss nodes; else the odd entries.
+    auto is_gauss = [&](std::size_t i) { return (i % 2 == 0) == (gauss_order % 2 == 1); };
     nodes[0] = 0.0;
     kronrod_weights[0] = wk[0];
-    gauss_weights[0] = 0.0;
+    gauss_weights[0] = is_gauss(0) ? wg[0] : 0.0;
     for (std::size_t i = 1; i < x.size(); ++i) {
       nodes[2 * i - 1] = x[i];
       nodes[2 * i] = -x[i];
       kronrod_weights[2 * i - 1] = kronrod_weights[2 * i] = wk[i];
-      gauss_weights[2 * i - 1] = gauss_weights[2 * i] = (i % 2 == 1) ? wg[i / 2] : 0.0;
+      gauss_weights[2 * i - 1] = gauss_weights[2 * i] = is_gauss(i) ? wg[i / 2] : 0.0;
     }
   }
   static const KronrodRule& instance() {
@@ -71,12 +77,12 @@ struct KronrodRule {
   }
 };
 
-// One panel from its 21 samples at lower + (upper - lower)(1 + node)/2.
+// One panel from its kronrod_points samples at lower + (upper - lower)(1 + node)/2.
 inline Panel kronrod_panel(double lower, double upper, const Sample* samples) {
   const KronrodRule& rule = KronrodRule::instance();
   const double half = 0.5 * (upper - lower);
   double kronrod = 0, gauss = 0, inner = 0;
-  for (std::size_t i = 0; i < 21; ++i) {
+  for (std::size_t i = 0; i < KronrodRule::size; ++i) {
     kronrod += rule.kronrod_weights[i] * samples[i].value;
     gauss += rule.gauss_weights[i] * samples[i].value;
     inner += rule.kronrod_weights[i] * samples[i].error;
@@ -85,7 +91,7 @@ inline Panel kronrod_panel(double lower, double upper, const Sample* samples) {
   // mean absolute deviation `spread`, since K21 is far more accurate than G10 once they agree.
   const double mean = 0.5 * kronrod;
   double spread = 0;
-  for (std::size_t i = 0; i < 21; ++i)
+  for (std::size_t i = 0; i < KronrodRule::size; ++i)
     spread += rule.kronrod_weights[i] * std::abs(samples[i].value - mean);
   double error = std::abs(kronrod - gauss);
   if (spread > 0 && error > 0)
@@ -113,23 +119,23 @@ AdaptiveResult integrate_adaptive(const F& f, std::vector<double> breakpoints,
   for (std::size_t i = 0; i + 1 < breakpoints.size(); ++i)
     pending.emplace_back(breakpoints[i], breakpoints[i + 1]);
   std::vector<detail::Panel> panels;
-  const long evaluations_per_panel = 21;
+  constexpr long K = detail::KronrodRule::size;  // nodes per panel
   while (true) {
     // All nodes of all new panels are evaluated together, so threads share the work evenly.
     const auto& nodes = detail::KronrodRule::instance().nodes;
     const long count = static_cast<long>(pending.size());
-    std::vector<Sample> samples(static_cast<std::size_t>(count) * 21);
-    const long total = count * 21;
-#pragma omp parallel for schedule(dynamic, 4) if (options.parallel && total > 21)
+    std::vector<Sample> samples(static_cast<std::size_t>(count) * K);
+    const long total = count * K;
+#pragma omp parallel for schedule(dynamic, 4) if (options.parallel && total > K)
     for (long n = 0; n < total; ++n) {
-      const auto& panel = pending[n / 21];
+      const auto& panel = pending[n / K];
       const double half = 0.5 * (panel.second - panel.first);
-      samples[n] = f(panel.first + half * (1.0 + nodes[n % 21]));
+      samples[n] = f(panel.first + half * (1.0 + nodes[n % K]));
     }
     std::vector<detail::Panel> fresh(pending.size());
     for (long i = 0; i < count; ++i)
-      fresh[i] = detail::kronrod_panel(pending[i].first, pending[i].second, &samples[i * 21]);
-    result.evaluations += count * evaluations_per_panel;
+      fresh[i] = detail::kronrod_panel(pending[i].first, pending[i].second, &samples[i * K]);
+    result.evaluations += count * K;
     // Merge the new panels into place (refined panels were removed, their halves are fresh).
     std::vector<detail::Panel> merged;
     merged.reserve(panels.size() + fresh.size());
