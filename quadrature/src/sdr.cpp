@@ -114,6 +114,14 @@ class DistortionIntegrand {
     if (kept.size() >= 2 && kept[kept.size() - 1] - kept[kept.size() - 2] <= merge &&
         kept.size() > 2)
       kept.erase(kept.end() - 2);
+    // A panel wider than a transition at its end starts with a split 5 widths from it.
+    const double width = sd_ * gain_;
+    const std::size_t transitions = kept.size();
+    for (std::size_t i = 1; i + 1 < transitions; ++i) {
+      if (kept[i] - kept[i - 1] > 7 * width) kept.push_back(kept[i] - 5 * width);
+      if (kept[i + 1] - kept[i] > 7 * width) kept.push_back(kept[i] + 5 * width);
+    }
+    std::sort(kept.begin(), kept.end());
     return kept;
   }
 
