@@ -4,7 +4,6 @@
 #include <iostream>
 
 #include "example_command.hpp"
-#include "modjscc/core/invalid_parameter.hpp"
 #include "sdr_command.hpp"
 #include "version.hpp"
 
@@ -19,19 +18,15 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
     if (app.get_subcommands().empty()) modjscc::cli::run_example();
-  } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::CallForAllHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::CallForVersion& e) {
+  } catch (const CLI::Success& e) {  // --help, --help-all, --version
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
     std::cerr << "modjscc: error: " << e.what() << " (see --help)\n";
     return 2;
-  } catch (const std::invalid_argument& e) {
+  } catch (const std::invalid_argument& e) {  // bad values, named by the library
     std::cerr << "modjscc: error: " << e.what() << "\n";
     return 2;
-  } catch (const modjscc::outside_supported_range& e) {
+  } catch (const std::domain_error& e) {  // modjscc::outside_supported_range
     std::cerr << "modjscc: error: " << e.what() << "\n";
     return 2;
   } catch (const std::exception& e) {

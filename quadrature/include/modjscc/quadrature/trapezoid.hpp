@@ -38,9 +38,16 @@ inline double halving_error(double refined, double previous) {
   return difference * std::min(1.0, 10.0 * std::sqrt(relative));
 }
 
-inline bool meets(const AdaptiveResult& r, const TrapezoidOptions& options) {
-  return r.error <=
-         std::max(options.relative_tolerance * std::abs(r.value), options.absolute_tolerance);
+// Records the result of a halving; true when it meets the tolerance.
+inline bool record_level(AdaptiveResult& result, double refined, double& previous, int level,
+                         const TrapezoidOptions& options) {
+  result.value = refined;
+  result.error = halving_error(refined, previous);
+  result.panels = level;
+  previous = refined;
+  result.converged = result.error <= std::max(options.relative_tolerance * std::abs(refined),
+                                              options.absolute_tolerance);
+  return result.converged;
 }
 
 /// sinh and cosh on the finest grid s = k * 0.5 / 2^max_level, k = 0 .. s_max / step.
@@ -80,14 +87,7 @@ AdaptiveResult integrate_trapezoid(const Grid& grid, double lower, double upper,
     result.evaluations += intervals;
     intervals *= 2;
     step *= 0.5;
-    result.value = sum * step;
-    result.error = detail::halving_error(result.value, estimate);
-    result.panels = level;
-    estimate = result.value;
-    if (detail::meets(result, options)) {
-      result.converged = true;
-      break;
-    }
+    if (detail::record_level(result, sum * step, estimate, level, options)) break;
   }
   return result;
 }
@@ -129,14 +129,9 @@ AdaptiveResult integrate_sinh_trapezoid(const F& f, double centre, double scale,
       sum += g(k);
       ++result.evaluations;
     }
-    result.value = sum * finest * static_cast<double>(stride);
-    result.error = detail::halving_error(result.value, estimate);
-    result.panels = level;
-    estimate = result.value;
-    if (detail::meets(result, options)) {
-      result.converged = true;
+    if (detail::record_level(result, sum * finest * static_cast<double>(stride), estimate, level,
+                             options))
       break;
-    }
   }
   return result;
 }
