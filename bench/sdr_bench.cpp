@@ -4,6 +4,8 @@
 #include <benchmark/benchmark.h>
 #include <omp.h>
 
+#include <string>
+
 #include "modjscc/quadrature/sdr.hpp"
 
 namespace {
@@ -28,7 +30,7 @@ void BM_Sdr(benchmark::State& state) {
     sdr = modjscc::quadrature::sdr_modulo(encoder, setting, options).sdr;
     benchmark::DoNotOptimize(sdr);
   }
-  state.counters["sdr"] = sdr;
+  state.SetLabel("sdr=" + std::to_string(sdr));
 }
 
 void arguments(benchmark::internal::Benchmark* b) {
