@@ -25,12 +25,12 @@ void BM_Sdr(benchmark::State& state) {
   modjscc::quadrature::SdrOptions options;
   options.parallel = threads > 1;
   const Setting setting = Setting::from_snr_db(1.0, pz, snr_db);
-  double sdr = 0;
   for (auto _ : state) {
-    sdr = modjscc::quadrature::sdr_modulo(encoder, setting, options).sdr;
-    benchmark::DoNotOptimize(sdr);
+    auto result = modjscc::quadrature::sdr_modulo(encoder, setting, options);
+    benchmark::DoNotOptimize(result);
   }
-  state.SetLabel("sdr=" + std::to_string(sdr));
+  state.SetLabel("sdr=" +
+                 std::to_string(modjscc::quadrature::sdr_modulo(encoder, setting, options).sdr));
 }
 
 void arguments(benchmark::internal::Benchmark* b) {
