@@ -22,30 +22,38 @@ namespace {
 constexpr double negligible_log_ratio = 46.0;  // terms below e^-46 of the largest are skipped
 constexpr double inv_sqrt_2pi = 0.39894228040143267794;
 
-// A pair of cells, the bound on its contribution, and where its bump lies in d.
+// A pair of cells, bounds on its contribution, and where its bump lies in d.
 struct PairBound {
   std::size_t i, j;
   double bound;       // upper bound of its contribution
+  double envelope;    // its integrand is below envelope * N(d; mid, S)
   double difference;  // mu_i - mu_j
   double mid, reach;  // it is integrated over mid +- reach
   double crossing;    // where the two posteriors cross
   double width;       // scale of the bump there
 };
 
-// log of the bound on integral p_i p_j / p: sqrt(p_i p_j)/2, and p_i p_j / p_k for a cell k
-// between them, which integrates to (a_i a_j / a_k) exp(-(c_k - c_i)(c_j - c_k)/S) (the pair's
-// neighbours and the middle cell are the candidates worth trying).
-double log_pair_bound(const std::vector<CellComponent>& c, std::size_t i, std::size_t j,
-                      double spread) {
+// Bounds on integral p_i p_j / p, in logs. Always p_i p_j / p <= sqrt(p_i p_j)/2 =
+// sqrt(a_i a_j) exp(-gap^2/(8S)) N(d; mid, S) / 2: the Gaussian envelope. And p_i p_j / p_k for
+// a cell k between them, which integrates to (a_i a_j / a_k) exp(-(c_k - c_i)(c_j - c_k)/S)
+// (the pair's neighbours and the middle cell are the candidates worth trying).
+struct LogBounds {
+  double envelope, integral;
+};
+
+LogBounds log_pair_bounds(const std::vector<CellComponent>& c, std::size_t i, std::size_t j,
+                          double spread) {
   const double gap = c[j].centre - c[i].centre;
-  double log_bound = 0.5 * (c[i].log_weight + c[j].log_weight) - gap * gap / (8.0 * spread) - M_LN2;
+  const double envelope =
+      0.5 * (c[i].log_weight + c[j].log_weight) - gap * gap / (8.0 * spread) - M_LN2;
+  double integral = envelope;
   for (std::size_t k : {i + 1, (i + j) / 2, j - 1}) {
     if (k <= i || k >= j) continue;
-    log_bound =
-        std::min(log_bound, c[i].log_weight + c[j].log_weight - c[k].log_weight -
-                                (c[k].centre - c[i].centre) * (c[j].centre - c[k].centre) / spread);
+    integral =
+        std::min(integral, c[i].log_weight + c[j].log_weight - c[k].log_weight -
+                               (c[k].centre - c[i].centre) * (c[j].centre - c[k].centre) / spread);
   }
-  return log_bound;
+  return {envelope, integral};
 }
 
 // The log weights log p_k(d) of the cells near d, walking outwards from [low, high]: cells are
@@ -172,15 +180,16 @@ Sample cell_confusion(std::vector<CellComponent>& components, double spread, dou
     for (std::size_t j = i + 1; j < n; ++j) {
       const double gap = components[j].centre - components[i].centre;
       const double difference = components[i].mean - components[j].mean;
-      const double bound =
-          difference * difference * std::exp(log_pair_bound(components, i, j, spread));
+      const LogBounds logs = log_pair_bounds(components, i, j, spread);
+      const double squared = difference * difference;
       const double mid = 0.5 * (components[i].centre + components[j].centre);
       const double crossing =
           gap > 0 ? mid + spread * (components[i].log_weight - components[j].log_weight) / gap
                   : mid;
       const double width = gap > 0 ? std::min(2.0 * spread / gap, sd) : sd;
-      pairs.push_back({i, j, bound, difference, mid, 0.0, crossing, width});
-      bound_sum += bound;
+      pairs.push_back({i, j, squared * std::exp(logs.integral), squared * std::exp(logs.envelope),
+                       difference, mid, 0.0, crossing, width});
+      bound_sum += pairs.back().bound;
     }
   }
   if (options.bound_only) return {scale * bound_sum, 0.0};
@@ -201,13 +210,17 @@ Sample cell_confusion(std::vector<CellComponent>& components, double spread, dou
   }
   pairs.resize(kept);
   if (pairs.empty()) return {0.0, scale * error};
-  // Each kept pair is integrated over mid +- reach, beyond which its Gaussian bound leaves at
-  // most `truncation`.
+  // Each kept pair is integrated over mid +- reach, beyond which its Gaussian envelope leaves
+  // at most `truncation`. A pair that is not of neighbours has its integrand shaped by the cells
+  // between them, not a single bump: then all pairs are integrated at once.
   const double truncation = 0.05 * absolute / static_cast<double>(pairs.size());
   double from = std::numeric_limits<double>::infinity(), to = -from;
   double sharpest = sd;  // narrowest bump among the kept pairs
+  bool neighbours_only = true;
   for (PairBound& pair : pairs) {
-    pair.reach = (std::sqrt(2.0 * std::log(std::max(1.0, pair.bound / truncation))) + 1.0) * sd;
+    pair.reach =
+        (std::sqrt(2.0 * std::log(std::max(1.0, pair.envelope / truncation))) + 1.0) * sd;
+    neighbours_only = neighbours_only && pair.j == pair.i + 1;
     pair.crossing = std::clamp(pair.crossing, pair.mid - pair.reach, pair.mid + pair.reach);
     from = std::min(from, pair.mid - pair.reach);
     to = std::max(to, pair.mid + pair.reach);
@@ -221,7 +234,7 @@ Sample cell_confusion(std::vector<CellComponent>& components, double spread, dou
   // of the sinh rule; all at once, the uniform rule needs steps of ~0.2 of the sharpest bump.
   const double pairwise_cost = 40.0 * static_cast<double>(pairs.size());
   const double joint_cost = (to - from) / (0.2 * sharpest);
-  if (joint_cost < pairwise_cost) {
+  if (!neighbours_only || joint_cost < pairwise_cost) {
     trapezoid.absolute_tolerance = 0.5 * absolute;
     auto grid = [&](double first, double step, long nodes, double* values) {
       spread_on_grid(components, spread, first, step, nodes, values);

@@ -114,13 +114,15 @@ class DistortionIntegrand {
     if (kept.size() >= 2 && kept[kept.size() - 1] - kept[kept.size() - 2] <= merge &&
         kept.size() > 2)
       kept.erase(kept.end() - 2);
-    // A panel wider than a transition at its end starts with a split 5 widths from it.
+    // A transition's erfc tails fall to 1e-3 at 3 widths and 1e-23 at 10: panels ending there
+    // resolve them from the start (where the neighbouring transition is far enough away).
     const double width = sd_ * gain_;
     const std::size_t transitions = kept.size();
-    for (std::size_t i = 1; i + 1 < transitions; ++i) {
-      if (kept[i] - kept[i - 1] > 7 * width) kept.push_back(kept[i] - 5 * width);
-      if (kept[i + 1] - kept[i] > 7 * width) kept.push_back(kept[i] + 5 * width);
-    }
+    for (std::size_t i = 1; i + 1 < transitions; ++i)
+      for (double offset : {3.0, 10.0}) {
+        if (kept[i] - kept[i - 1] > (offset + 2) * width) kept.push_back(kept[i] - offset * width);
+        if (kept[i + 1] - kept[i] > (offset + 2) * width) kept.push_back(kept[i] + offset * width);
+      }
     std::sort(kept.begin(), kept.end());
     return kept;
   }
