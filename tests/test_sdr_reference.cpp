@@ -212,7 +212,7 @@ void check(const Point& p, const Comparison& c) {
   SCOPED_TRACE(describe(p));
   const Setting setting = setting_of(p);
   ASSERT_TRUE(c.reference.converged) << "the reference itself did not converge";
-  EXPECT_LT(c.reference.error, 1e-10 * c.reference.distortion);
+  EXPECT_LT(c.reference.error, 2e-10 * c.reference.distortion);  // outer 1e-10 + inner 1e-11
   EXPECT_EQ(c.engine.status, SdrStatus::converged);
   EXPECT_TRUE(std::isfinite(c.engine.sdr));
   EXPECT_LE(c.relative_discrepancy, 1e-9)
@@ -309,8 +309,15 @@ TEST(SdrReferenceSlow, RandomSweepAgreesWithTheIndependentReference) {
                                              reference_sdr * c.reference.error / c.reference.distortion));
     check(points[i], c);
   }
-  RecordProperty("max_relative_discrepancy", std::to_string(worst));
-  RecordProperty("max_discrepancy_over_error_bound", std::to_string(worst_ratio));
+  auto scientific = [](double value) {
+    std::ostringstream out;
+    out.precision(3);
+    out << std::scientific << value;
+    return out.str();
+  };
+  RecordProperty("points", static_cast<int>(points.size()));
+  RecordProperty("max_relative_discrepancy", scientific(worst));
+  RecordProperty("max_discrepancy_over_error_bound", scientific(worst_ratio));
 }
 
 TEST(SdrReferenceSlow, ToleranceConvergenceOnRandomPoints) {
