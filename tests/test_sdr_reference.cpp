@@ -285,7 +285,7 @@ TEST(SdrReference, ToleranceConvergence) {
 #else  // MODJSCC_SLOW_TESTS
 
 TEST(SdrReferenceSlow, RandomSweepAgreesWithTheIndependentReference) {
-  const std::vector<Point> points = random_points(20240613, 48);
+  const std::vector<Point> points = random_points(20240613, 80);
   std::vector<Comparison> results(points.size());
   // The engine runs one point at a time with its own threads; the references run in parallel.
   for (std::size_t i = 0; i < points.size(); ++i)
