@@ -160,7 +160,11 @@ SdrResult sdr_modulo(const ModuloEncoder& encoder, const Setting& setting,
   require_open_interval("relative_tolerance", options.relative_tolerance, 1e-14, 1.0);
   if (options.max_panels < 1) throw invalid_parameter("max_panels", options.max_panels, "[1, inf)");
   const double s2 = setting.si_noise_ratio(), sigma2 = 1.0 / setting.snr();
-  const double target = options.relative_tolerance;
+  // The panel estimates (|K21 - G10| for Gauss-Kronrod, the squared halving difference for the
+  // trapezoidal rules) are heuristics that can fall short of the true error by a small factor:
+  // the engine aims `safety` times below the request and reports `safety` times its estimate.
+  constexpr double safety = 2.0;
+  const double target = options.relative_tolerance / safety;
   DistortionIntegrand integrand(encoder, s2, sigma2);
   // f is odd (t_{-k} = -t_k for both representatives) and the source, SI and channel noise are
   // symmetric, so (d, e) -> (-d, -e) leaves everything unchanged and H(-e) = H(e): integrate
@@ -177,7 +181,7 @@ SdrResult sdr_modulo(const ModuloEncoder& encoder, const Setting& setting,
   outer.relative_tolerance = 1e-2;
   integrand.set_bound_only();
   double scale = 2 * integrate_adaptive(integrand, breakpoints, outer).value;
-  // Pass 2: inner errors may add up to a tenth of the target over the whole e-range. The bound
+  // Pass 2: inner errors may add up to 0.3 of the target over the whole e-range. The bound
   // may overstate the distortion; if that leaves the inner errors too large, pass 2 runs again
   // on the scale it found.
   outer.relative_tolerance = 0.9 * target;
@@ -190,7 +194,7 @@ SdrResult sdr_modulo(const ModuloEncoder& encoder, const Setting& setting,
   }
 
   r.value *= 2;
-  r.error *= 2;
+  r.error *= 2 * safety;
   SdrResult result;
   result.distortion = r.value;
   result.sdr = 1.0 / r.value;

@@ -87,15 +87,9 @@ inline Panel kronrod_panel(double lower, double upper, const Sample* samples) {
     gauss += rule.gauss_weights[i] * samples[i].value;
     inner += rule.kronrod_weights[i] * samples[i].error;
   }
-  // QUADPACK's error estimate (qk21): |K - G| scaled by its size relative to the integrand's
-  // mean absolute deviation `spread`, since K21 is far more accurate than G10 once they agree.
-  const double mean = 0.5 * kronrod;
-  double spread = 0;
-  for (std::size_t i = 0; i < KronrodRule::size; ++i)
-    spread += rule.kronrod_weights[i] * std::abs(samples[i].value - mean);
-  double error = std::abs(kronrod - gauss);
-  if (spread > 0 && error > 0)
-    error = spread * std::min(1.0, std::pow(200.0 * error / spread, 1.5));
+  // The error is |K21 - G10| itself, not QUADPACK's smaller rescaling of it: a feature that
+  // both rules under-sample (a transition's tail at a panel end) slips under the rescaled one.
+  const double error = std::abs(kronrod - gauss);
   const double rounding = 50 * std::numeric_limits<double>::epsilon() * std::abs(kronrod);
   return {lower, upper, half * kronrod, half * (std::max(error, rounding) + inner)};
 }
