@@ -25,3 +25,10 @@ modjscc_add_test(test_sdr_identities fast SOURCES test_sdr_identities.cpp)
 modjscc_add_test(test_sdr_reference fast SOURCES test_sdr_reference.cpp)
 modjscc_add_test(test_sdr_reference_slow slow SOURCES test_sdr_reference.cpp
   DEFINITIONS MODJSCC_SLOW_TESTS=1)
+
+# The command-line tool, run as a user would (only when it is built).
+if(TARGET modjscc_cli)
+  modjscc_add_test(test_cli fast SOURCES test_cli.cpp
+    DEFINITIONS MODJSCC_CLI_PATH="$<TARGET_FILE:modjscc_cli>")
+  add_dependencies(test_cli modjscc_cli)
+endif()
