@@ -6,8 +6,8 @@
 #include <algorithm>
 #include <boost/math/quadrature/gauss.hpp>
 #include <boost/math/quadrature/gauss_kronrod.hpp>
-#include <limits>
 #include <cmath>
+#include <limits>
 #include <queue>
 #include <vector>
 
@@ -58,7 +58,8 @@ Integral integrate_global(const F& f, std::vector<double> points, double relativ
     double error = std::abs((kronrod - gauss) * half);
     resasc *= std::abs(half);
     resabs *= std::abs(half);
-    if (resasc != 0 && error != 0) error = resasc * std::min(1.0, std::pow(200.0 * error / resasc, 1.5));
+    if (resasc != 0 && error != 0)
+      error = resasc * std::min(1.0, std::pow(200.0 * error / resasc, 1.5));
     if (resabs > std::numeric_limits<double>::min() / (50 * std::numeric_limits<double>::epsilon()))
       error = std::max(50 * std::numeric_limits<double>::epsilon() * resabs, error);
     return Panel{lower, upper, half * kronrod, error};

@@ -48,7 +48,8 @@ void check_structure(const GaussRule& rule, int n) {
       EXPECT_LT(rule.nodes[i - 1], rule.nodes[i]) << "n = " << n << ", i = " << i;
     }
     // The rules are symmetric about 0.
-    EXPECT_NEAR(rule.nodes[i], -rule.nodes[n - 1 - i], 1e-14 * std::max(1.0, std::abs(rule.nodes[i])));
+    EXPECT_NEAR(rule.nodes[i], -rule.nodes[n - 1 - i],
+                1e-14 * std::max(1.0, std::abs(rule.nodes[i])));
     EXPECT_NEAR(rule.weights[i], rule.weights[n - 1 - i], 1e-13 * rule.weights[i]);
   }
 }
@@ -128,9 +129,11 @@ TEST(GaussLegendre, IntegrateOnAnInterval) {
     return x - x * x + 0.6 * std::pow(x, 5) - 0.05 * std::pow(x, 10);
   };
   const double exact = antiderivative(3.0) - antiderivative(-0.5);
-  EXPECT_NEAR(modjscc::quadrature::integrate_gauss_legendre(p, -0.5, 3.0, 5), exact, 1e-12 * std::abs(exact));
+  EXPECT_NEAR(modjscc::quadrature::integrate_gauss_legendre(p, -0.5, 3.0, 5), exact,
+              1e-12 * std::abs(exact));
   // A smooth non-polynomial with enough nodes.
-  EXPECT_NEAR(modjscc::quadrature::integrate_gauss_legendre([](double x) { return std::exp(x); }, 0.0, 1.0, 12),
+  EXPECT_NEAR(modjscc::quadrature::integrate_gauss_legendre([](double x) { return std::exp(x); },
+                                                            0.0, 1.0, 12),
               std::expm1(1.0), 1e-15);
 }
 
@@ -172,7 +175,8 @@ TEST(GaussHermite, OrthogonalityOfHermiteFunctions) {
         for (std::size_t i = 0; i < rule.nodes.size(); ++i)
           sum += rule.weights[i] * boost::math::hermite(j, rule.nodes[i]) / norm(j) *
                  boost::math::hermite(m, rule.nodes[i]) / norm(m);
-        EXPECT_NEAR(sum, j == m ? 1.0 : 0.0, 1e-11) << "n = " << n << ", j = " << j << ", m = " << m;
+        EXPECT_NEAR(sum, j == m ? 1.0 : 0.0, 1e-11)
+            << "n = " << n << ", j = " << j << ", m = " << m;
       }
     }
   }

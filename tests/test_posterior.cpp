@@ -237,7 +237,8 @@ TEST(Posterior, MatchesDirectQuadratureAtRandomSettingsAndObservations) {
       const double sd = std::sqrt(ref.variance);
       EXPECT_NEAR(got.mean, ref.mean, 1e-10 * std::abs(ref.mean) + 1e-9 * sd);
       EXPECT_NEAR(got.variance, ref.variance, 1e-9 * ref.variance);
-      EXPECT_NEAR(got.log_evidence, ref.log_evidence, 1e-10 * std::max(1.0, std::abs(ref.log_evidence)));
+      EXPECT_NEAR(got.log_evidence, ref.log_evidence,
+                  1e-10 * std::max(1.0, std::abs(ref.log_evidence)));
       EXPECT_EQ(model.mean(b, y), got.mean);
       EXPECT_GE(got.cells, 1);
       ++checked;
@@ -261,7 +262,8 @@ TEST(Posterior, LinearEncoderGivesTheGaussianPosterior) {
     s.snr = std::pow(10.0, -1.0 + 4.0 * unit(rng));
     const double beta = -2.0 + 4.0 * unit(rng);
     const double delta = 0.3 + 5.0 * unit(rng);
-    const Representative representative = i % 2 ? Representative::centroid : Representative::lattice;
+    const Representative representative =
+        i % 2 ? Representative::centroid : Representative::lattice;
     const PosteriorModel model(ModuloEncoder(beta, beta, delta, representative), s);
     const double g = beta / std::sqrt(s.p_enc), noise = 1.0 / s.snr;
     const double b = -3.0 + 6.0 * unit(rng), y = s.prior_mean - 2.0 + 4.0 * unit(rng);

@@ -21,7 +21,9 @@ using GK = boost::math::quadrature::gauss_kronrod<double, 31>;
 constexpr double inv_sqrt_2pi = 0.39894228040143267794;
 constexpr long double sqrt2_l = 1.41421356237309504880168872420969808L;
 
-double phi(double x) { return inv_sqrt_2pi * std::exp(-0.5 * x * x); }
+double phi(double x) {
+  return inv_sqrt_2pi * std::exp(-0.5 * x * x);
+}
 
 // E[Xn | Xn in [a, b)] for Xn ~ N(0,1), in long double from the tail that does not cancel.
 double centroid(double a, double b) {
@@ -59,7 +61,8 @@ double brute_force_power(double alpha, double beta, double delta, Representative
 
 TEST(EncoderPower, MatchesBruteForceQuadratureOnRandomEncoders) {
   std::mt19937_64 rng(31415);
-  std::uniform_real_distribution<double> coefficient(-3.0, 3.0), log_delta(std::log(0.1), std::log(12.0));
+  std::uniform_real_distribution<double> coefficient(-3.0, 3.0),
+      log_delta(std::log(0.1), std::log(12.0));
   for (int i = 0; i < 120; ++i) {
     const double alpha = coefficient(rng), beta = i % 10 == 0 ? 0.0 : coefficient(rng);
     const double delta = std::exp(log_delta(rng));
@@ -78,8 +81,10 @@ TEST(EncoderPower, PaperTuplesAsLatticeAndCentroidEncoders) {
   // centroid encoders 1.007 and 1.020 (to the printed digits).
   EXPECT_NEAR(encoder_power(ModuloEncoder(0.8, -1.15, 3.15)), 2.410, 5e-4);
   EXPECT_NEAR(encoder_power(ModuloEncoder(0.75, -1.18, 3.2)), 2.339, 5e-4);
-  EXPECT_NEAR(encoder_power(ModuloEncoder(0.8, -1.15, 3.15, Representative::centroid)), 1.007, 5e-4);
-  EXPECT_NEAR(encoder_power(ModuloEncoder(0.75, -1.18, 3.2, Representative::centroid)), 1.020, 5e-4);
+  EXPECT_NEAR(encoder_power(ModuloEncoder(0.8, -1.15, 3.15, Representative::centroid)), 1.007,
+              5e-4);
+  EXPECT_NEAR(encoder_power(ModuloEncoder(0.75, -1.18, 3.2, Representative::centroid)), 1.020,
+              5e-4);
   // And to full precision against the brute force.
   EXPECT_NEAR(encoder_power(ModuloEncoder(0.8, -1.15, 3.15, Representative::centroid)),
               brute_force_power(0.8, -1.15, 3.15, Representative::centroid), 1e-12);
@@ -101,8 +106,8 @@ TEST(EncoderPower, LinearEncoderHasPowerAlphaSquared) {
   for (double alpha : {-2.5, -1.0, 0.3, 1.0, 4.0})
     for (double delta : {0.05, 0.7, 3.0, 50.0})
       for (Representative representative : {Representative::lattice, Representative::centroid})
-        EXPECT_NEAR(encoder_power(ModuloEncoder(alpha, alpha, delta, representative)), alpha * alpha,
-                    1e-13 * alpha * alpha)
+        EXPECT_NEAR(encoder_power(ModuloEncoder(alpha, alpha, delta, representative)),
+                    alpha * alpha, 1e-13 * alpha * alpha)
             << alpha << " " << delta << " " << modjscc::to_string(representative);
 }
 

@@ -35,7 +35,9 @@ using modjscc::quadrature::SdrStatus;
 constexpr double nan = std::numeric_limits<double>::quiet_NaN();
 constexpr double inf = std::numeric_limits<double>::infinity();
 
-bool bitwise_equal(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+bool bitwise_equal(double a, double b) {
+  return std::memcmp(&a, &b, sizeof a) == 0;
+}
 
 void expect_bitwise_equal(const SdrResult& a, const SdrResult& b) {
   EXPECT_TRUE(bitwise_equal(a.sdr, b.sdr)) << a.sdr << " vs " << b.sdr;
@@ -54,11 +56,13 @@ TEST(SdrIdentities, LinearEncoderForEveryDelta) {
         for (const Setting& setting :
              {Setting::from_snr_db(1.0, 0.2346, 10.0), Setting::from_snr_db(3.0, 0.003, 30.0),
               Setting::from_snr_db(0.5, 5.0, -5.0)}) {
-          const SdrResult r = sdr_modulo(ModuloEncoder(alpha, alpha, delta, representative), setting);
+          const SdrResult r =
+              sdr_modulo(ModuloEncoder(alpha, alpha, delta, representative), setting);
           const double exact = 1.0 + alpha * alpha * setting.snr() + setting.px() / setting.pz();
           EXPECT_NEAR(r.sdr, exact, 1e-10 * exact)
-              << "alpha " << alpha << ", delta " << delta << ", " << modjscc::to_string(representative)
-              << ", snr " << setting.snr() << ", s2 " << setting.si_noise_ratio();
+              << "alpha " << alpha << ", delta " << delta << ", "
+              << modjscc::to_string(representative) << ", snr " << setting.snr() << ", s2 "
+              << setting.si_noise_ratio();
           EXPECT_EQ(r.status, SdrStatus::converged);
         }
   const Setting setting = Setting::from_snr_db(1.0, 0.1, 12.0);
@@ -68,7 +72,8 @@ TEST(SdrIdentities, LinearEncoderForEveryDelta) {
 
 TEST(SdrIdentities, LargeDeltaIsTheLinearEncoderWithSlopeBeta) {
   // One cell covers the source: f = beta x, SDR = 1 + beta^2 SNR + P_X/P_Z.
-  for (const auto& [alpha, beta] : std::vector<std::pair<double, double>>{{0.8, -1.15}, {0.0, 1.05}, {3.0, 0.4}, {-2.0, 0.9}})
+  for (const auto& [alpha, beta] :
+       std::vector<std::pair<double, double>>{{0.8, -1.15}, {0.0, 1.05}, {3.0, 0.4}, {-2.0, 0.9}})
     for (const Setting& setting :
          {Setting::from_snr_db(1.0, 0.2346, 10.0), Setting::from_snr_db(1.0, 0.01, 25.0)}) {
       const SdrResult r = sdr_modulo(ModuloEncoder(alpha, beta, 200.0), setting);
@@ -84,8 +89,10 @@ TEST(SdrIdentities, SignSymmetry) {
     for (Representative representative : {Representative::lattice, Representative::centroid})
       for (const Setting& setting :
            {Setting::from_snr_db(1.0, 0.2346, 10.0), Setting::from_snr_db(1.0, 0.02, 30.0)}) {
-        const double plus = sdr_modulo(ModuloEncoder(alpha, beta, delta, representative), setting).sdr;
-        const double minus = sdr_modulo(ModuloEncoder(-alpha, -beta, delta, representative), setting).sdr;
+        const double plus =
+            sdr_modulo(ModuloEncoder(alpha, beta, delta, representative), setting).sdr;
+        const double minus =
+            sdr_modulo(ModuloEncoder(-alpha, -beta, delta, representative), setting).sdr;
         EXPECT_NEAR(plus, minus, 1e-12 * plus)
             << alpha << " " << beta << " " << delta << " " << modjscc::to_string(representative);
       }
@@ -99,12 +106,13 @@ TEST(SdrIdentities, AdmissibleEncodersRespectTheBounds) {
   for (int i = 0; i < 30; ++i) {
     const double alpha = -3.0 + 6.0 * unit(rng), beta = -3.0 + 6.0 * unit(rng);
     const double delta = 0.3 * std::pow(20.0 / 0.3, unit(rng));
-    const Representative representative = i % 2 ? Representative::centroid : Representative::lattice;
+    const Representative representative =
+        i % 2 ? Representative::centroid : Representative::lattice;
     const ModuloEncoder raw(alpha, beta, delta, representative);
     const ModuloEncoder encoder = raw.scaled(1.0 / std::sqrt(encoder_power(raw)));
     ASSERT_NEAR(encoder_power(encoder), 1.0, 1e-12);
-    const Setting setting =
-        Setting::from_snr_db(1.0, std::pow(10.0, -(-10.0 + 40.0 * unit(rng)) / 10.0), -10.0 + 50.0 * unit(rng));
+    const Setting setting = Setting::from_snr_db(
+        1.0, std::pow(10.0, -(-10.0 + 40.0 * unit(rng)) / 10.0), -10.0 + 50.0 * unit(rng));
     const SdrResult r = sdr_modulo(encoder, setting);
     SCOPED_TRACE("alpha " + std::to_string(alpha) + ", beta " + std::to_string(beta) + ", delta " +
                  std::to_string(delta) + ", snr " + std::to_string(setting.snr()) + ", s2 " +
@@ -114,7 +122,8 @@ TEST(SdrIdentities, AdmissibleEncodersRespectTheBounds) {
     EXPECT_LE(r.sdr, modjscc::sdr_two_sided(setting) * (1.0 + 1e-9));
     EXPECT_LE(r.relative_error_estimate, 1e-9);
     EXPECT_GE(r.error_estimate, 0.0);
-    EXPECT_NEAR(r.relative_error_estimate, r.error_estimate / r.sdr, 1e-12 * r.relative_error_estimate + 1e-300);
+    EXPECT_NEAR(r.relative_error_estimate, r.error_estimate / r.sdr,
+                1e-12 * r.relative_error_estimate + 1e-300);
     EXPECT_NEAR(r.sdr * r.distortion, 1.0, 1e-14);
     EXPECT_GT(r.evaluations, 0);
     EXPECT_GT(r.panels, 0);
@@ -139,7 +148,8 @@ TEST(SdrIdentities, Deterministic) {
   const Setting setting = Setting::from_snr_db(1.0, 0.2346, 10.0);
   const ModuloEncoder fine(2.0, 1.5, 0.5);
   const Setting hard = Setting::from_snr_db(1.0, 0.01, 35.0);
-  for (const auto& [e, s] : std::vector<std::pair<ModuloEncoder, Setting>>{{encoder, setting}, {fine, hard}}) {
+  for (const auto& [e, s] :
+       std::vector<std::pair<ModuloEncoder, Setting>>{{encoder, setting}, {fine, hard}}) {
     SdrOptions serial;
     serial.parallel = false;
     SdrOptions parallel;
@@ -220,7 +230,8 @@ TEST(SdrInputs, ExtremeValidInputsGiveABoundedSdrOrThrowOutsideSupportedRange) {
   for (double s2 : {1e-6, 1e3})
     for (double delta : {1e-3, 1e3}) cases.push_back({base.snr_db, s2, delta});
   for (const Extreme& x : cases)
-    for (const auto& [alpha, beta] : std::vector<std::pair<double, double>>{{0.8, -1.15}, {0.0, 1.0}, {1.0, 0.2}}) {
+    for (const auto& [alpha, beta] :
+         std::vector<std::pair<double, double>>{{0.8, -1.15}, {0.0, 1.0}, {1.0, 0.2}}) {
       const ModuloEncoder raw(alpha, beta, x.delta);
       const ModuloEncoder encoder = raw.scaled(1.0 / std::sqrt(encoder_power(raw)));
       const Setting setting = Setting::from_snr_db(1.0, x.s2, x.snr_db);

@@ -103,9 +103,9 @@ Reference reference_distortion(const ModuloEncoder& encoder, double s2, double s
     const double from = b_min - noise_reach * sigma, to = b_max + noise_reach * sigma;
     points.push_back(from);
     points.push_back(to);
-    points.erase(std::remove_if(points.begin(), points.end(),
-                                [&](double p) { return p < from || p > to; }),
-                 points.end());
+    points.erase(
+        std::remove_if(points.begin(), points.end(), [&](double p) { return p < from || p > to; }),
+        points.end());
     auto integrand = [&](double b) {
       const auto m = model.moments(b, y);
       return std::exp(m.log_evidence) * m.variance;
@@ -144,9 +144,8 @@ struct Point {
 std::string describe(const Point& p) {
   std::ostringstream out;
   out.precision(17);
-  out << "SNR " << p.snr_db << " dB, P_X/P_Z " << p.sir_db << " dB, Delta " << p.delta
-      << ", alpha " << p.alpha << ", beta " << p.beta << ", "
-      << modjscc::to_string(p.representative);
+  out << "SNR " << p.snr_db << " dB, P_X/P_Z " << p.sir_db << " dB, Delta " << p.delta << ", alpha "
+      << p.alpha << ", beta " << p.beta << ", " << modjscc::to_string(p.representative);
   return out.str();
 }
 
@@ -168,7 +167,8 @@ double reference_cost(const Point& p) {
   const double sd_y = std::sqrt(s2 / (1.0 + s2));
   const double outer = 18.0 / (std::sqrt(1.0 + s2) * p.delta) + 1.0;
   const double cells = 16.0 * sd_y / p.delta + 1.0;
-  return outer * cells * cells * (1.0 + std::log2(1.0 + std::sqrt(snr) * std::abs(p.beta) * p.delta));
+  return outer * cells * cells *
+         (1.0 + std::log2(1.0 + std::sqrt(snr) * std::abs(p.beta) * p.delta));
 }
 
 [[maybe_unused]] std::vector<Point> random_points(std::uint64_t seed, int count) {
@@ -242,6 +242,19 @@ void check(const Point& p, const Comparison& c) {
   };
 }
 
+// The engine at requested tolerances 1e-7, 1e-9, 1e-11; each must converge within its request.
+std::vector<SdrResult> at_tolerances(const Point& p) {
+  std::vector<SdrResult> results;
+  for (double tolerance : {1e-7, 1e-9, 1e-11}) {
+    SdrOptions options;
+    options.relative_tolerance = tolerance;
+    results.push_back(modjscc::quadrature::sdr_modulo(encoder_of(p), setting_of(p), options));
+    EXPECT_EQ(results.back().status, SdrStatus::converged) << tolerance;
+    EXPECT_LE(results.back().relative_error_estimate, tolerance) << tolerance;
+  }
+  return results;
+}
+
 #if !MODJSCC_SLOW_TESTS
 
 TEST(SdrReference, FixedPointsAgreeWithTheIndependentReference) {
@@ -256,16 +269,7 @@ TEST(SdrReference, ToleranceConvergence) {
   // tightest one, and all within their estimates of the independent reference.
   for (const Point& p : {fixed_points()[0], fixed_points()[3]}) {
     SCOPED_TRACE(describe(p));
-    const Setting setting = setting_of(p);
-    const ModuloEncoder encoder = encoder_of(p);
-    std::vector<SdrResult> results;
-    for (double tolerance : {1e-7, 1e-9, 1e-11}) {
-      SdrOptions options;
-      options.relative_tolerance = tolerance;
-      results.push_back(modjscc::quadrature::sdr_modulo(encoder, setting, options));
-      EXPECT_EQ(results.back().status, SdrStatus::converged) << tolerance;
-      EXPECT_LE(results.back().relative_error_estimate, tolerance) << tolerance;
-    }
+    const std::vector<SdrResult> results = at_tolerances(p);
     const SdrResult& finest = results.back();
     for (std::size_t i = 0; i + 1 < results.size(); ++i)
       EXPECT_LE(std::abs(results[i].sdr - finest.sdr),
@@ -274,11 +278,13 @@ TEST(SdrReference, ToleranceConvergence) {
     EXPECT_LE(std::abs(results[0].sdr - finest.sdr), 1e-7 * finest.sdr);
     EXPECT_LE(std::abs(results[1].sdr - finest.sdr), 1e-9 * finest.sdr);
     // The reference at tighter tolerances.
+    const Setting setting = setting_of(p);
     const Reference reference =
-        reference_distortion(encoder, setting.si_noise_ratio(), setting.snr(), 1e-12, 1e-11);
+        reference_distortion(encoder_of(p), setting.si_noise_ratio(), setting.snr(), 1e-12, 1e-11);
     ASSERT_TRUE(reference.converged);
     EXPECT_LE(std::abs(finest.distortion - reference.distortion),
-              1e-11 * reference.distortion + reference.error + finest.relative_error_estimate * finest.distortion);
+              1e-11 * reference.distortion + reference.error +
+                  finest.relative_error_estimate * finest.distortion);
   }
 }
 
@@ -289,7 +295,8 @@ TEST(SdrReferenceSlow, RandomSweepAgreesWithTheIndependentReference) {
   std::vector<Comparison> results(points.size());
   // The engine runs one point at a time with its own threads; the references run in parallel.
   for (std::size_t i = 0; i < points.size(); ++i)
-    results[i].engine = modjscc::quadrature::sdr_modulo(encoder_of(points[i]), setting_of(points[i]));
+    results[i].engine =
+        modjscc::quadrature::sdr_modulo(encoder_of(points[i]), setting_of(points[i]));
   const long count = static_cast<long>(points.size());
 #pragma omp parallel for schedule(dynamic, 1)
   for (long i = 0; i < count; ++i) {
@@ -304,9 +311,10 @@ TEST(SdrReferenceSlow, RandomSweepAgreesWithTheIndependentReference) {
         std::abs(c.engine.distortion - c.reference.distortion) / c.reference.distortion;
     worst = std::max(worst, c.relative_discrepancy);
     const double reference_sdr = 1.0 / c.reference.distortion;
-    worst_ratio = std::max(worst_ratio, std::abs(c.engine.sdr - reference_sdr) /
-                                            (c.engine.error_estimate +
-                                             reference_sdr * c.reference.error / c.reference.distortion));
+    worst_ratio = std::max(
+        worst_ratio,
+        std::abs(c.engine.sdr - reference_sdr) /
+            (c.engine.error_estimate + reference_sdr * c.reference.error / c.reference.distortion));
     check(points[i], c);
   }
   auto scientific = [](double value) {
@@ -323,16 +331,7 @@ TEST(SdrReferenceSlow, RandomSweepAgreesWithTheIndependentReference) {
 TEST(SdrReferenceSlow, ToleranceConvergenceOnRandomPoints) {
   for (const Point& p : random_points(777, 12)) {
     SCOPED_TRACE(describe(p));
-    const Setting setting = setting_of(p);
-    const ModuloEncoder encoder = encoder_of(p);
-    std::vector<SdrResult> results;
-    for (double tolerance : {1e-7, 1e-9, 1e-11}) {
-      SdrOptions options;
-      options.relative_tolerance = tolerance;
-      results.push_back(modjscc::quadrature::sdr_modulo(encoder, setting, options));
-      EXPECT_EQ(results.back().status, SdrStatus::converged) << tolerance;
-      EXPECT_LE(results.back().relative_error_estimate, tolerance) << tolerance;
-    }
+    const std::vector<SdrResult> results = at_tolerances(p);
     for (std::size_t i = 0; i + 1 < results.size(); ++i)
       EXPECT_LE(std::abs(results[i].sdr - results.back().sdr),
                 results[i].error_estimate + results.back().error_estimate)
@@ -420,9 +419,10 @@ TEST(SdrMonteCarloSlow, SeveralSettings) {
   // 2 x 10^6 samples each: a quantizer, Kochman-Zamir at high SNR, and a lattice encoder with
   // strong SI.
   check_monte_carlo(ModuloEncoder(1.0, 0.0, 2.0), Setting::from_snr_db(1.0, 1.0, 5.0), 2000000, 2);
-  check_monte_carlo(ModuloEncoder(0.0, 1.05, 2 * 2.25 / 1.05), Setting::from_snr_db(0.3, 0.03, 25.0),
-                    2000000, 3);
-  check_monte_carlo(ModuloEncoder(0.7, -1.4, 1.6), Setting::from_snr_db(4.0, 0.04, 15.0), 2000000, 4);
+  check_monte_carlo(ModuloEncoder(0.0, 1.05, 2 * 2.25 / 1.05),
+                    Setting::from_snr_db(0.3, 0.03, 25.0), 2000000, 3);
+  check_monte_carlo(ModuloEncoder(0.7, -1.4, 1.6), Setting::from_snr_db(4.0, 0.04, 15.0), 2000000,
+                    4);
 }
 
 #endif

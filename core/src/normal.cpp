@@ -61,8 +61,31 @@ double log_add_exp(double a, double b) {
   return hi + std::log1p(std::exp(std::min(a, b) - hi));
 }
 
+namespace {
+
+// log of the mass of a narrow interval, where the difference of two tails would cancel:
+// phi(mid) times the 8-point Gauss–Legendre integral of exp(-(x^2 - mid^2)/2) over [a, b],
+// which varies by less than e^(1/2) there and is integrated to full precision.
+double log_narrow_interval_mass(double a, double b) {
+  static constexpr double nodes[4] = {0.18343464249564980494, 0.52553240991632898582,
+                                      0.79666647741362673959, 0.96028985649753623168};
+  static constexpr double weights[4] = {0.36268378337836198297, 0.31370664587788728734,
+                                        0.22238103445337447054, 0.10122853629037625915};
+  const double mid = 0.5 * (a + b), half = 0.5 * (b - a);
+  double sum = 0;
+  for (int i = 0; i < 4; ++i)
+    for (double x : {mid - half * nodes[i], mid + half * nodes[i]})
+      sum += weights[i] * std::exp(-0.5 * (x - mid) * (x + mid));
+  return log_pdf(mid) + std::log(half * sum);
+}
+
+}  // namespace
+
 double log_interval_mass(double a, double b) {
   if (!(a < b)) return -infinity;
+  if (std::isfinite(a) && std::isfinite(b) && (b - a) * std::max(std::abs(a), std::abs(b)) < 0.5 &&
+      b - a < 0.5)
+    return log_narrow_interval_mass(a, b);
   if (a >= 0.0) {  // both ends in the upper tail: Q(a) - Q(b)
     const double log_qa = log_survival(a);
     return log_qa + log1m_exp(log_survival(b) - log_qa);
