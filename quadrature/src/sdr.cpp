@@ -87,8 +87,9 @@ class DistortionIntegrand {
   /// integral is then an upper bound of the distortion, cheap to compute.
   void set_bound_only() { inner_.bound_only = true; }
 
-  /// Points in e where some m_k crosses a cell end, and the ends of the support.
-  std::vector<double> breakpoints() const {
+  /// Points in e where some m_k crosses a cell end, and the ends of the support; when `refined`,
+  /// also the points that resolve each transition's tails.
+  std::vector<double> breakpoints(bool refined) const {
     std::vector<double> points;
     double from = std::numeric_limits<double>::infinity(), to = -from;
     for (const auto& cell : cells_) {
@@ -114,6 +115,7 @@ class DistortionIntegrand {
     if (kept.size() >= 2 && kept[kept.size() - 1] - kept[kept.size() - 2] <= merge &&
         kept.size() > 2)
       kept.erase(kept.end() - 2);
+    if (!refined) return kept;
     // A transition's erfc tails fall to 1e-3 at 3 widths and 1e-23 at 10: panels ending there
     // resolve them from the start (where the neighbouring transition is far enough away).
     const double width = sd_ * gain_;
@@ -169,18 +171,22 @@ SdrResult sdr_modulo(const ModuloEncoder& encoder, const Setting& setting,
   // f is odd (t_{-k} = -t_k for both representatives) and the source, SI and channel noise are
   // symmetric, so (d, e) -> (-d, -e) leaves everything unchanged and H(-e) = H(e): integrate
   // over e >= 0 and double.
-  std::vector<double> breakpoints{0.0};
-  for (double point : integrand.breakpoints())
-    if (point > 0) breakpoints.push_back(point);
+  auto positive_half = [&](bool refined) {
+    std::vector<double> points{0.0};
+    for (double point : integrand.breakpoints(refined))
+      if (point > 0) points.push_back(point);
+    return points;
+  };
+  const std::vector<double> breakpoints = positive_half(true);
   const double length = breakpoints.back() - breakpoints.front();
   AdaptiveOptions outer;
   outer.max_panels = options.max_panels;
   outer.parallel = options.parallel;
-  // Pass 1: an upper bound of the distortion (inner integrals replaced by their bounds), to 1e-2;
-  // it sets the absolute scale of the inner tolerances.
+  // Pass 1: an upper bound of the distortion (inner integrals replaced by their bounds), to 1e-2
+  // on the coarse panels; it only sets the absolute scale of the inner tolerances.
   outer.relative_tolerance = 1e-2;
   integrand.set_bound_only();
-  double scale = 2 * integrate_adaptive(integrand, breakpoints, outer).value;
+  double scale = 2 * integrate_adaptive(integrand, positive_half(false), outer).value;
   // Pass 2: inner errors may add up to 0.3 of the target over the whole e-range. The bound
   // may overstate the distortion; if that leaves the inner errors too large, pass 2 runs again
   // on the scale it found.
