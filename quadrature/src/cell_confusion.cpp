@@ -161,15 +161,18 @@ Sample cell_confusion(std::vector<CellComponent>& components, double spread, dou
   const std::size_t n = components.size();
   if (components.back().centre - components.front().centre <= 1e-12 * sd) {
     // d carries no information about the cell (alpha = beta): the spread is a plain sum.
+    thread_local std::vector<double> weights;
+    weights.clear();
     double mass = 0, first = 0;
     for (const auto& c : components) {
-      mass += std::exp(c.log_weight);
-      first += std::exp(c.log_weight) * c.mean;
+      weights.push_back(std::exp(c.log_weight));
+      mass += weights.back();
+      first += weights.back() * c.mean;
     }
     const double mean = first / mass;
     double sum = 0;
-    for (const auto& c : components)
-      sum += std::exp(c.log_weight) * (c.mean - mean) * (c.mean - mean);
+    for (std::size_t k = 0; k < n; ++k)
+      sum += weights[k] * (components[k].mean - mean) * (components[k].mean - mean);
     return {scale * sum, 0.0};
   }
 
@@ -218,8 +221,7 @@ Sample cell_confusion(std::vector<CellComponent>& components, double spread, dou
   double sharpest = sd;  // narrowest bump among the kept pairs
   bool neighbours_only = true;
   for (PairBound& pair : pairs) {
-    pair.reach =
-        (std::sqrt(2.0 * std::log(std::max(1.0, pair.envelope / truncation))) + 1.0) * sd;
+    pair.reach = (std::sqrt(2.0 * std::log(std::max(1.0, pair.envelope / truncation))) + 1.0) * sd;
     neighbours_only = neighbours_only && pair.j == pair.i + 1;
     pair.crossing = std::clamp(pair.crossing, pair.mid - pair.reach, pair.mid + pair.reach);
     from = std::min(from, pair.mid - pair.reach);

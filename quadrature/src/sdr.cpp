@@ -106,19 +106,18 @@ class DistortionIntegrand {
       points.push_back(from + (to - from) * static_cast<double>(i) / static_cast<double>(pieces));
     std::sort(points.begin(), points.end());
     // Transitions closer than twice their width blur into one: one breakpoint serves them all.
-    const double merge = 2.0 * sd_ * gain_;
+    const double width = sd_ * gain_;
+    const double merge = 2.0 * width;
     std::vector<double> kept;
     for (double p : points) {
       if (p < from || p > to) continue;
       if (kept.empty() || p - kept.back() > merge || p == to) kept.push_back(p);
     }
-    if (kept.size() >= 2 && kept[kept.size() - 1] - kept[kept.size() - 2] <= merge &&
-        kept.size() > 2)
-      kept.erase(kept.end() - 2);
+    if (kept.size() > 2 && kept[kept.size() - 1] - kept[kept.size() - 2] <= merge)
+      kept.erase(kept.end() - 2);  // `to` was kept; drop the point just before it instead
     if (!refined) return kept;
     // A transition's erfc tails fall to 1e-3 at 3 widths and 1e-23 at 10: panels ending there
     // resolve them from the start (where the neighbouring transition is far enough away).
-    const double width = sd_ * gain_;
     const std::size_t transitions = kept.size();
     for (std::size_t i = 1; i + 1 < transitions; ++i)
       for (double offset : {3.0, 10.0}) {
