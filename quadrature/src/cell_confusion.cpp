@@ -176,12 +176,31 @@ Sample cell_confusion(std::vector<CellComponent>& components, double spread, dou
     return {scale * sum, 0.0};
   }
 
+  // Pairs far apart in d are negligible, and there are n^2/2 of them: for each i, the walk over
+  // j stops where a bound that falls with the gap (weights <= 1, |mu_i - mu_j| at most the
+  // spread of all means) drops below a cut far under any drop threshold, and the pairs left
+  // out join the bound with that value each.
+  double lowest = components[0].mean, highest = lowest;
+  for (const auto& c : components) {
+    lowest = std::min(lowest, c.mean);
+    highest = std::max(highest, c.mean);
+  }
+  const double log_max_squared = 2.0 * std::log(std::max(highest - lowest, 1e-300));
+  const double least_absolute =
+      std::max(options.relative * within / scale, options.absolute / scale);
+  const double log_cut = std::log(1e-3 * least_absolute / static_cast<double>(n * n));
   thread_local std::vector<PairBound> pairs;
   pairs.clear();
-  double bound_sum = 0;
+  double pruned = 0;  // the bound of the pairs the walk left out
   for (std::size_t i = 0; i < n; ++i) {
     for (std::size_t j = i + 1; j < n; ++j) {
       const double gap = components[j].centre - components[i].centre;
+      const double log_reach =
+          log_max_squared + 0.5 * components[i].log_weight - gap * gap / (8.0 * spread) - M_LN2;
+      if (log_reach < log_cut) {
+        pruned += static_cast<double>(n - j) * std::exp(log_reach);
+        break;
+      }
       const double difference = components[i].mean - components[j].mean;
       const LogBounds logs = log_pair_bounds(components, i, j, spread);
       const double squared = difference * difference;
@@ -192,9 +211,10 @@ Sample cell_confusion(std::vector<CellComponent>& components, double spread, dou
       const double width = gap > 0 ? std::min(2.0 * spread / gap, sd) : sd;
       pairs.push_back({i, j, squared * std::exp(logs.integral), squared * std::exp(logs.envelope),
                        difference, mid, 0.0, crossing, width});
-      bound_sum += pairs.back().bound;
     }
   }
+  double bound_sum = pruned;
+  for (const PairBound& pair : pairs) bound_sum += pair.bound;
   if (options.bound_only) return {scale * bound_sum, 0.0};
   // The accuracy asked, absolute: relative to the whole integrand here (the within-cell part
   // plus the confusion, which is at least a quarter of the summed bounds of the pairs that
@@ -203,7 +223,7 @@ Sample cell_confusion(std::vector<CellComponent>& components, double spread, dou
       std::max(options.relative * (within / scale + 0.25 * bound_sum), options.absolute / scale);
   // Drop the pairs whose bounds are below a quarter of the budget shared among all pairs.
   const double drop_below = 0.25 * absolute / static_cast<double>(pairs.size());
-  double error = 0;
+  double error = pruned;
   std::size_t kept = 0;
   for (const PairBound& pair : pairs) {
     if (pair.bound <= drop_below)
