@@ -19,15 +19,17 @@ set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
+find_package(NLopt 2.7 REQUIRED)
 
 include(cmake/ModjsccTarget.cmake)
 
 add_subdirectory(core)
 add_subdirectory(quadrature)
+add_subdirectory(optimize)
 
 add_library(modjscc INTERFACE)
 add_library(modjscc::modjscc ALIAS modjscc)
-target_link_libraries(modjscc INTERFACE modjscc::core modjscc::quadrature)
+target_link_libraries(modjscc INTERFACE modjscc::core modjscc::quadrature modjscc::optimize)
 
 if(MODJSCC_BUILD_TOOLS)
   add_subdirectory(tools)

@@ -25,6 +25,9 @@ modjscc_add_test(test_sdr_identities fast SOURCES test_sdr_identities.cpp)
 modjscc_add_test(test_sdr_reference fast SOURCES test_sdr_reference.cpp)
 modjscc_add_test(test_sdr_reference_slow slow SOURCES test_sdr_reference.cpp
   DEFINITIONS MODJSCC_SLOW_TESTS=1)
+modjscc_add_test(test_optimize fast SOURCES test_optimize.cpp)
+modjscc_add_test(test_optimize_slow slow SOURCES test_optimize.cpp
+  DEFINITIONS MODJSCC_SLOW_TESTS=1)
 
 # The command-line tool, run as a user would (only when it is built).
 if(TARGET modjscc_cli)

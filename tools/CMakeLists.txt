@@ -9,7 +9,8 @@ if(NOT git_result EQUAL 0 OR MODJSCC_GIT_REVISION STREQUAL "")
 endif()
 configure_file(version.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/version.cpp @ONLY)
 
-add_executable(modjscc_cli main.cpp sdr_command.cpp example_command.cpp output.cpp
+add_executable(modjscc_cli main.cpp setting_flags.cpp sdr_command.cpp optimize_command.cpp
+               example_command.cpp output.cpp
                ${CMAKE_CURRENT_BINARY_DIR}/version.cpp)
 set_target_properties(modjscc_cli PROPERTIES OUTPUT_NAME modjscc)
 target_include_directories(modjscc_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

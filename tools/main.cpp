@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "example_command.hpp"
+#include "optimize_command.hpp"
 #include "sdr_command.hpp"
 #include "version.hpp"
 
@@ -14,6 +15,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", modjscc::cli::version_line());
   app.require_subcommand(0, 1);
   modjscc::cli::add_sdr_command(app);
+  modjscc::cli::add_optimize_command(app);
   modjscc::cli::add_example_command(app);
   try {
     app.parse(argc, argv);

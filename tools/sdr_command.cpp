@@ -10,6 +10,7 @@
 #include "modjscc/core/invalid_parameter.hpp"
 #include "modjscc/quadrature/power.hpp"
 #include "modjscc/quadrature/sdr.hpp"
+#include "setting_flags.hpp"
 
 namespace modjscc::cli {
 
@@ -47,20 +48,11 @@ Record sdr_record(const SdrPoint& point, double relative_tolerance) {
 namespace {
 
 struct SdrFlags {
-  double snr_db = NAN, snr = NAN, px = 1.0, pz = NAN, si_correlation = NAN;
+  SettingFlags setting;
   double alpha = NAN, beta = NAN, delta = NAN, tolerance = 1e-9;
   std::string representative = "lattice", input, out;
   bool normalize = false, json = false;
 };
-
-// Library errors name the parameter ("snr_db"); on the command line it is the flag ("--snr-db").
-[[noreturn]] void rethrow_as_flag(const invalid_parameter& error) {
-  std::string flag = "--" + error.name();
-  for (char& c : flag)
-    if (c == '_') c = '-';
-  throw std::invalid_argument(flag + " = " + format_number(error.value()) +
-                              " is outside the valid range " + error.valid_range());
-}
 
 std::string trim(const std::string& text) {
   const auto first = text.find_first_not_of(" \t\r"), last = text.find_last_not_of(" \t\r");
@@ -169,12 +161,7 @@ void run_sdr(const SdrFlags& flags) {
   }
   Record record;
   try {
-    const double snr = !std::isnan(flags.snr) ? flags.snr : from_db(flags.snr_db);
-    const double pz = !std::isnan(flags.pz)
-                          ? flags.pz
-                          : require_positive("px", flags.px) *
-                                si_noise_ratio_from_correlation(flags.si_correlation);
-    const Setting setting(flags.px, pz, snr);
+    const Setting setting = flags.setting.setting();
     const ModuloEncoder encoder(flags.alpha, flags.beta, flags.delta,
                                 parse_representative(flags.representative));
     record = sdr_record({setting, encoder, flags.normalize}, flags.tolerance);
@@ -188,7 +175,7 @@ void run_sdr(const SdrFlags& flags) {
     else
       write_file_atomically(flags.out, text);
   } else {
-    print_summary(record, std::isnan(flags.pz));
+    print_summary(record, flags.setting.si_from_correlation());
   }
 }
 
@@ -200,14 +187,7 @@ void add_sdr_command(CLI::App& app) {
       "sdr",
       "SDR of a modulo encoder f(x) = alpha*(x - [x]_Delta) + beta*[x]_Delta applied to "
       "X/sqrt(P_X), with the exact MMSE decoder E[X|B,Y]");
-  auto* snr_db = sdr->add_option("--snr-db", flags->snr_db, "channel SNR in dB");
-  auto* snr = sdr->add_option("--snr", flags->snr, "channel SNR, linear (instead of --snr-db)");
-  snr_db->excludes(snr);
-  sdr->add_option("--px", flags->px, "source power P_X")->capture_default_str();
-  auto* pz = sdr->add_option("--pz", flags->pz, "SI noise power P_Z (Y = X + Z)");
-  auto* rho = sdr->add_option("--si-correlation", flags->si_correlation,
-                              "SI as correlation rho_c in (0,1): P_Z = P_X (1 - rho_c^2)/rho_c^2");
-  pz->excludes(rho);
+  add_setting_options(*sdr, flags->setting);
   auto* alpha = sdr->add_option("--alpha", flags->alpha, "coefficient of the cell representative");
   auto* beta = sdr->add_option("--beta", flags->beta, "coefficient of the modulo residual");
   auto* delta =
@@ -226,15 +206,16 @@ void add_sdr_command(CLI::App& app) {
                                 "CSV of points (header snr_db,px,pz,alpha,beta,delta"
                                 "[,representative]); writes one CSV row per point");
   sdr->add_option("--out", flags->out, "write the result to FILE (atomically) instead of stdout");
-  for (auto* option : {snr_db, snr, pz, rho, alpha, beta, delta}) option->excludes(input);
-  sdr->callback([flags, sdr, snr_db, snr, pz, rho, alpha, beta, delta, input] {
+  const SettingFlags& setting = flags->setting;
+  for (auto* option : {setting.snr_db_option, setting.snr_option, setting.pz_option,
+                       setting.si_correlation_option, alpha, beta, delta})
+    option->excludes(input);
+  sdr->callback([flags, alpha, beta, delta, input] {
     if (input->count() == 0) {
-      if (snr_db->count() + snr->count() == 0) throw CLI::RequiredError("--snr-db or --snr");
-      if (pz->count() + rho->count() == 0) throw CLI::RequiredError("--pz or --si-correlation");
+      flags->setting.require_given();
       for (auto* option : {alpha, beta, delta})
         if (option->count() == 0) throw CLI::RequiredError(option->get_name());
     }
-    (void)sdr;
     run_sdr(*flags);
   });
 }

@@ -1,0 +1,61 @@
+#pragma once
+/// \file
+/// The power-constrained optimum of the modulo encoder: maximize the SDR of f_{alpha,beta,Delta}
+/// with the MMSE decoder over (alpha, beta, Delta) subject to E[A^2] <= 1.
+
+#include <string>
+
+#include "modjscc/core/encoder.hpp"
+#include "modjscc/core/setting.hpp"
+
+namespace modjscc::optimize {
+
+/// How the search runs, separate from the problem (as Ceres separates Solver::Options).
+struct EncoderSearchOptions {
+  Representative representative = Representative::lattice;
+  /// The search box for Delta. Above ~25 every cell but the central one is beyond |x| = 12, so
+  /// the encoder is linear (reached at any Delta by alpha = beta); the lower end keeps the cell
+  /// count, and the cost of one SDR, bounded.
+  double min_delta = 0.1;
+  double max_delta = 25.0;
+  /// Budgets of SDR evaluations for the global stage and for each local polish.
+  int global_evaluations = 240;
+  int local_evaluations = 200;
+  /// Relative accuracy of the SDR during the global stage and during the polish.
+  double search_tolerance = 1e-6;
+  double polish_tolerance = 1e-10;
+  /// OpenMP inside each SDR evaluation (the result does not depend on the thread count).
+  bool parallel = true;
+};
+
+enum class SearchStatus {
+  converged,         ///< the local polish met its tolerances
+  roundoff_limited,  ///< the polish stopped on roundoff; its best point is reported
+  max_evaluations,   ///< a budget ran out; the best point found is reported
+  failed,            ///< no usable point (the message says why)
+};
+
+std::string to_string(SearchStatus status);
+
+/// The optimum found, with its status (as Ceres' Solver::Summary).
+struct EncoderSearchResult {
+  double alpha = 0, beta = 0, delta = 0;  ///< canonical: beta >= 0
+  Representative representative = Representative::lattice;
+  double power = 0;  ///< E[A^2], re-checked by the exact formula: <= 1 + 1e-12
+  double sdr = 0;    ///< the SDR at the reported point, to 1e-10 relative
+  double sdr_error_estimate = 0;
+  SearchStatus status = SearchStatus::failed;
+  std::string message;
+  long evaluations = 0;  ///< SDR evaluations in all stages
+  double seconds = 0;    ///< wall-clock time of the search
+
+  ModuloEncoder encoder() const { return ModuloEncoder(alpha, beta, delta, representative); }
+};
+
+/// Maximizes the SDR over (alpha, beta, Delta) with E[A^2] <= 1 in `setting`. Deterministic:
+/// the same input gives the same result for any thread count. Throws invalid_parameter for bad
+/// options; NLopt failures are reported in the status, never thrown.
+EncoderSearchResult optimize_encoder(const Setting& setting,
+                                     const EncoderSearchOptions& options = {});
+
+}  // namespace modjscc::optimize

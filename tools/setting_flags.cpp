@@ -1,0 +1,45 @@
+#include "setting_flags.hpp"
+
+namespace modjscc::cli {
+
+void SettingFlags::require_given() const {
+  if (snr_db_option->count() + snr_option->count() == 0)
+    throw CLI::RequiredError("--snr-db or --snr");
+  if (pz_option->count() + si_correlation_option->count() == 0)
+    throw CLI::RequiredError("--pz or --si-correlation");
+}
+
+Setting SettingFlags::setting() const {
+  try {
+    const double linear_snr = !std::isnan(snr) ? snr : from_db(snr_db);
+    const double noise = !std::isnan(pz) ? pz
+                                         : require_positive("px", px) *
+                                               si_noise_ratio_from_correlation(si_correlation);
+    return Setting(px, noise, linear_snr);
+  } catch (const invalid_parameter& error) {
+    rethrow_as_flag(error);
+  }
+}
+
+void add_setting_options(CLI::App& command, SettingFlags& flags) {
+  flags.snr_db_option = command.add_option("--snr-db", flags.snr_db, "channel SNR in dB");
+  flags.snr_option =
+      command.add_option("--snr", flags.snr, "channel SNR, linear (instead of --snr-db)");
+  flags.snr_db_option->excludes(flags.snr_option);
+  command.add_option("--px", flags.px, "source power P_X")->capture_default_str();
+  flags.pz_option = command.add_option("--pz", flags.pz, "SI noise power P_Z (Y = X + Z)");
+  flags.si_correlation_option =
+      command.add_option("--si-correlation", flags.si_correlation,
+                         "SI as correlation rho_c in (0,1): P_Z = P_X (1 - rho_c^2)/rho_c^2");
+  flags.pz_option->excludes(flags.si_correlation_option);
+}
+
+void rethrow_as_flag(const invalid_parameter& error) {
+  std::string flag = "--" + error.name();
+  for (char& c : flag)
+    if (c == '_') c = '-';
+  throw std::invalid_argument(flag + " = " + format_number(error.value()) +
+                              " is outside the valid range " + error.valid_range());
+}
+
+}  // namespace modjscc::cli
