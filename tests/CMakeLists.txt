@@ -34,4 +34,7 @@ if(TARGET modjscc_cli)
   modjscc_add_test(test_cli fast SOURCES test_cli.cpp
     DEFINITIONS MODJSCC_CLI_PATH="$<TARGET_FILE:modjscc_cli>")
   add_dependencies(test_cli modjscc_cli)
+  modjscc_add_test(test_cli_search fast SOURCES test_cli_search.cpp
+    DEFINITIONS MODJSCC_CLI_PATH="$<TARGET_FILE:modjscc_cli>")
+  add_dependencies(test_cli_search modjscc_cli)
 endif()

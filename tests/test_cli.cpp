@@ -1,41 +1,16 @@
 // The modjscc command line: output shapes, determinism, and bad input (one line, exit 2).
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
-#include <array>
-#include <cstdio>
 #include <fstream>
 #include <string>
 
+#include "cli_runner.hpp"
+
 namespace {
 
-struct CliRun {
-  int status;
-  std::string out, err;
-};
-
-// Runs the CLI with `arguments` (shell syntax), capturing stdout and stderr.
-CliRun run_cli(const std::string& arguments, const std::string& environment = "") {
-  const std::string err_file = testing::TempDir() + "modjscc_cli_stderr.txt";
-  const std::string command =
-      environment + " " + MODJSCC_CLI_PATH + " " + arguments + " 2>" + err_file;
-  CliRun result{};
-  FILE* pipe = popen(command.c_str(), "r");
-  if (!pipe) return {-1, "", "popen failed"};
-  std::array<char, 4096> buffer{};
-  while (std::fgets(buffer.data(), buffer.size(), pipe)) result.out += buffer.data();
-  const int status = pclose(pipe);
-  result.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  std::ifstream err(err_file);
-  result.err.assign(std::istreambuf_iterator<char>(err), std::istreambuf_iterator<char>());
-  return result;
-}
-
-int lines(const std::string& text) {
-  int count = 0;
-  for (char c : text) count += c == '\n';
-  return count;
-}
+using modjscc::test::CliRun;
+using modjscc::test::lines;
+using modjscc::test::run_cli;
 
 const std::string encoder = " --alpha 0 --beta 1.6 --delta 2.2";
 

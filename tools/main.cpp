@@ -6,6 +6,7 @@
 #include "example_command.hpp"
 #include "optimize_command.hpp"
 #include "sdr_command.hpp"
+#include "table_command.hpp"
 #include "version.hpp"
 
 int main(int argc, char** argv) {
@@ -16,6 +17,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(0, 1);
   modjscc::cli::add_sdr_command(app);
   modjscc::cli::add_optimize_command(app);
+  modjscc::cli::add_table_command(app);
   modjscc::cli::add_example_command(app);
   try {
     app.parse(argc, argv);

@@ -1,0 +1,44 @@
+#pragma once
+// Runs the modjscc command-line tool as a user would (MODJSCC_CLI_PATH), for the CLI tests.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <array>
+#include <cstdio>
+#include <fstream>
+#include <iterator>
+#include <string>
+
+namespace modjscc::test {
+
+struct CliRun {
+  int status;
+  std::string out, err;
+};
+
+// Runs the CLI with `arguments` (shell syntax), capturing stdout and stderr.
+inline CliRun run_cli(const std::string& arguments, const std::string& environment = "") {
+  const std::string err_file =
+      testing::TempDir() + "modjscc_cli_stderr_" + std::to_string(::getpid()) + ".txt";
+  const std::string command =
+      environment + " " + MODJSCC_CLI_PATH + " " + arguments + " 2>" + err_file;
+  CliRun result{};
+  FILE* pipe = popen(command.c_str(), "r");
+  if (!pipe) return {-1, "", "popen failed"};
+  std::array<char, 4096> buffer{};
+  while (std::fgets(buffer.data(), buffer.size(), pipe)) result.out += buffer.data();
+  const int status = pclose(pipe);
+  result.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  std::ifstream err(err_file);
+  result.err.assign(std::istreambuf_iterator<char>(err), std::istreambuf_iterator<char>());
+  return result;
+}
+
+inline int lines(const std::string& text) {
+  int count = 0;
+  for (char c : text) count += c == '\n';
+  return count;
+}
+
+}  // namespace modjscc::test

@@ -1,0 +1,144 @@
+// `modjscc optimize` and `modjscc table`, run as a user would: output shapes, grid validation,
+// determinism across thread counts, and resuming a killed table.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "cli_runner.hpp"
+
+namespace {
+
+using modjscc::test::CliRun;
+using modjscc::test::lines;
+using modjscc::test::run_cli;
+
+std::string read_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  return buffer.str();
+}
+
+std::string json_keys(const std::string& json) {
+  std::string keys;
+  for (std::size_t at = json.find('"'); at != std::string::npos;) {
+    const std::size_t end = json.find('"', at + 1);
+    if (json[end + 1] == ':') keys += json.substr(at + 1, end - at - 1) + ",";
+    at = json.find('"', end + 1);
+  }
+  return keys;
+}
+
+TEST(CliOptimize, JsonHasExactlyTheDocumentedKeys) {
+  const CliRun r = run_cli("optimize --snr-db 10 --px 1 --pz 0.111111 --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(lines(r.out), 1);
+  EXPECT_EQ(json_keys(r.out),
+            "snr_db,px,pz,representative,alpha,beta,delta,power,sdr,sdr_db,sdr_linear,"
+            "sdr_two_sided,evaluations,status,");
+  EXPECT_NE(r.out.find("\"status\": \"converged\""), std::string::npos) << r.out;
+  const CliRun summary =
+      run_cli("optimize --snr-db 10 --si-correlation 0.9 --representative centroid");
+  ASSERT_EQ(summary.status, 0) << summary.err;
+  EXPECT_NE(summary.out.find("centroid representative"), std::string::npos) << summary.out;
+}
+
+TEST(CliOptimize, BadInputIsOneLineAndExitsTwo) {
+  const std::pair<std::string, std::string> cases[] = {
+      {"optimize --snr-db 10 --pz 0", "--pz = 0"},
+      {"optimize --snr-db nan --pz 0.1", "--snr-db = nan"},
+      {"optimize --snr-db 10", "--pz or --si-correlation"},
+      {"optimize --pz 0.1", "--snr-db or --snr"},
+      {"optimize --snr-db 10 --pz 0.1 --representative middle", "--representative"},
+  };
+  for (const auto& [arguments, expected] : cases) {
+    const CliRun r = run_cli(arguments);
+    EXPECT_EQ(r.status, 2) << arguments;
+    EXPECT_EQ(lines(r.err), 1) << arguments << "\n" << r.err;
+    EXPECT_NE(r.err.find(expected), std::string::npos) << arguments << "\n" << r.err;
+  }
+}
+
+TEST(CliTable, MalformedGridsAreRefusedBeforeAnyWork) {
+  const std::string out = testing::TempDir() + "modjscc_refused.csv";
+  std::remove(out.c_str());
+  const std::pair<std::string, std::string> cases[] = {
+      {"--snr-db 1:0:1", "STOP is below START"},
+      {"--snr-db 0:10:0", "STEP must be > 0"},
+      {"--snr-db 0:10:-1", "STEP must be > 0"},
+      {"--snr-db nan:10:1", "not finite"},
+      {"--snr-db 0:10", "three fields"},
+      {"--px-over-pz-db 1,x", "'x' is not a number"},
+      {"--px-over-pz-db 1,,2", "'' is not a number"},
+      {"--px-over-pz-db 1e6", "--px-over-pz-db"},
+  };
+  for (const auto& [arguments, expected] : cases) {
+    const CliRun r = run_cli("table " + arguments + " --out " + out);
+    EXPECT_EQ(r.status, 2) << arguments;
+    EXPECT_EQ(lines(r.err), 1) << arguments << "\n" << r.err;
+    EXPECT_NE(r.err.find(expected), std::string::npos) << arguments << "\n" << r.err;
+    EXPECT_TRUE(read_file(out).empty() && read_file(out + ".partial").empty()) << arguments;
+  }
+}
+
+TEST(CliTable, RowsInGridOrderSameBytesForAnyThreadCount) {
+  const std::string one = testing::TempDir() + "modjscc_table_1.csv",
+                    two = testing::TempDir() + "modjscc_table_2.csv";
+  const std::string args = "table --snr-db 0,10 --px-over-pz-db 0:10:10 --quiet --out ";
+  ASSERT_EQ(run_cli(args + one, "SOURCE_DATE_EPOCH=0 OMP_NUM_THREADS=1").status, 0);
+  ASSERT_EQ(run_cli(args + two, "SOURCE_DATE_EPOCH=0 OMP_NUM_THREADS=2").status, 0);
+  const std::string text = read_file(one);
+  EXPECT_EQ(text, read_file(two));
+  EXPECT_EQ(lines(text), 6);  // provenance, header, 4 rows
+  EXPECT_EQ(text.rfind("# modjscc ", 0), 0u);
+  EXPECT_NE(text.find("\nsnr_db,px_over_pz_db,rho,representative,alpha,beta,delta,power,sdr,"
+                      "sdr_db,sdr_linear,sdr_two_sided,status\n0,0,0.5,lattice,"),
+            std::string::npos)
+      << text;
+  EXPECT_NE(text.find("\n10,10,"), std::string::npos);
+  EXPECT_TRUE(read_file(one + ".partial").empty()) << "the journal is removed at the end";
+  const std::string jsonl = testing::TempDir() + "modjscc_table.jsonl";
+  ASSERT_EQ(run_cli("table --snr-db 0 --px-over-pz-db 0 --format jsonl --out " + jsonl).status, 0);
+  EXPECT_EQ(json_keys(read_file(jsonl)),
+            "snr_db,px_over_pz_db,rho,representative,alpha,beta,delta,power,sdr,sdr_db,"
+            "sdr_linear,sdr_two_sided,status,");
+}
+
+TEST(CliTable, KilledRunResumesToTheSameBytes) {
+  const std::string dir = testing::TempDir();
+  const std::string full = dir + "modjscc_uninterrupted.csv", resumed = dir + "modjscc_resumed.csv";
+  std::remove(resumed.c_str());
+  std::remove((resumed + ".partial").c_str());
+  const std::string args = "table --snr-db 0:20:5 --px-over-pz-db 0:20:10 --quiet --out ";
+  const std::string env = "SOURCE_DATE_EPOCH=1765600000 OMP_NUM_THREADS=1";
+  ASSERT_EQ(run_cli(args + full, env).status, 0);
+  // SIGKILL once the journal holds two rows (two header lines come first).
+  const std::string kill_script = "sh -c '" + env + " " + MODJSCC_CLI_PATH + " " + args + resumed +
+                                  " & pid=$!; while [ $(cat " + resumed +
+                                  ".partial 2>/dev/null | wc -l) -lt 4 ]; do sleep 0.02; done; "
+                                  "kill -9 $pid; wait $pid'";
+  ASSERT_NE(std::system(kill_script.c_str()), -1);
+  const std::string journal = read_file(resumed + ".partial");
+  ASSERT_GE(lines(journal), 4);
+  EXPECT_TRUE(read_file(resumed).empty()) << "no output before the table is complete";
+  // A row torn mid-write, as a kill during the append would leave it.
+  std::ofstream(resumed + ".partial", std::ios::app) << "7\t10,10,0.9,lattice,0.01";
+  ASSERT_EQ(run_cli(args + resumed, env).status, 0);
+  EXPECT_EQ(read_file(resumed), read_file(full));
+  EXPECT_TRUE(read_file(resumed + ".partial").empty());
+}
+
+TEST(CliTable, JournalOfAnotherJobIsNotOverwritten) {
+  const std::string out = testing::TempDir() + "modjscc_other.csv";
+  std::ofstream(out + ".partial") << "modjscc table journal | something else\n# header\n";
+  const CliRun r = run_cli("table --snr-db 0 --px-over-pz-db 0 --quiet --out " + out);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("different job"), std::string::npos) << r.err;
+  EXPECT_EQ(read_file(out + ".partial"), "modjscc table journal | something else\n# header\n");
+  std::remove((out + ".partial").c_str());
+}
+
+}  // namespace
