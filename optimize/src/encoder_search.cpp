@@ -182,8 +182,8 @@ std::vector<Point> distinct_leaders(std::vector<Evaluated> history, std::size_t 
   for (const Evaluated& e : history) {
     bool distinct = true;
     for (const Point& p : leaders)
-      distinct = distinct && (std::abs(e.point.theta - p.theta) > 0.1 ||
-                              std::abs(e.point.log_delta - p.log_delta) > 0.3);
+      distinct = distinct && (std::abs(e.point.theta - p.theta) > 0.02 ||
+                              std::abs(e.point.log_delta - p.log_delta) > 0.05);
     if (distinct) leaders.push_back(e.point);
     if (leaders.size() == count) break;
   }
@@ -197,6 +197,8 @@ EncoderSearchResult optimize_encoder(const Setting& setting, const EncoderSearch
   require_open_interval("max_delta", options.max_delta, options.min_delta, 1e6);
   if (options.global_evaluations < 10)
     throw invalid_parameter("global_evaluations", options.global_evaluations, "[10, inf)");
+  if (options.polish_starts < 1)
+    throw invalid_parameter("polish_starts", options.polish_starts, "[1, inf)");
   if (options.local_evaluations < 10)
     throw invalid_parameter("local_evaluations", options.local_evaluations, "[10, inf)");
   require_open_interval("search_tolerance", options.search_tolerance, 1e-14, 1e-2);
@@ -215,7 +217,8 @@ EncoderSearchResult optimize_encoder(const Setting& setting, const EncoderSearch
     const std::vector<Evaluated> global = objective.history();
     objective.reset_best();
     StageOutcome best_outcome;
-    for (const Point& start : distinct_leaders(global, 2)) {
+    for (const Point& start :
+         distinct_leaders(global, static_cast<std::size_t>(options.polish_starts))) {
       const double before = objective.best().log_sdr;
       const StageOutcome polish =
           run_stage(nlopt::LN_BOBYQA, objective, start, options.polish_tolerance,

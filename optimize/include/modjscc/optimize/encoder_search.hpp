@@ -19,8 +19,11 @@ struct EncoderSearchOptions {
   double min_delta = 0.1;
   double max_delta = 25.0;
   /// Budgets of SDR evaluations for the global stage and for each local polish.
-  int global_evaluations = 240;
+  int global_evaluations = 160;
   int local_evaluations = 200;
+  /// Local polishes, from the best distinct points of the global stage (at high SNR the SDR
+  /// has shallow ripples in Delta, 1e-4 deep, and several nearby peaks).
+  int polish_starts = 3;
   /// Relative accuracy of the SDR during the global stage and during the polish.
   double search_tolerance = 1e-6;
   double polish_tolerance = 1e-10;
