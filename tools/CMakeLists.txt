@@ -10,7 +10,7 @@ endif()
 configure_file(version.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/version.cpp @ONLY)
 
 add_executable(modjscc_cli main.cpp setting_flags.cpp sdr_command.cpp optimize_command.cpp
-               table_command.cpp grid_range.cpp progress.cpp row_journal.cpp
+               table_command.cpp plot_command.cpp grid_range.cpp progress.cpp row_journal.cpp
                example_command.cpp output.cpp
                ${CMAKE_CURRENT_BINARY_DIR}/version.cpp)
 set_target_properties(modjscc_cli PROPERTIES OUTPUT_NAME modjscc)

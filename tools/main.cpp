@@ -5,6 +5,7 @@
 
 #include "example_command.hpp"
 #include "optimize_command.hpp"
+#include "plot_command.hpp"
 #include "sdr_command.hpp"
 #include "table_command.hpp"
 #include "version.hpp"
@@ -18,6 +19,7 @@ int main(int argc, char** argv) {
   modjscc::cli::add_sdr_command(app);
   modjscc::cli::add_optimize_command(app);
   modjscc::cli::add_table_command(app);
+  modjscc::cli::add_plot_commands(app);
   modjscc::cli::add_example_command(app);
   try {
     app.parse(argc, argv);

@@ -9,23 +9,33 @@ void SettingFlags::require_given() const {
     throw CLI::RequiredError("--pz or --si-correlation");
 }
 
-Setting SettingFlags::setting() const {
+double SettingFlags::noise_power() const {
   try {
-    const double linear_snr = !std::isnan(snr) ? snr : from_db(snr_db);
     const double noise = !std::isnan(pz) ? pz
                                          : require_positive("px", px) *
                                                si_noise_ratio_from_correlation(si_correlation);
-    return Setting(px, noise, linear_snr);
+    return Setting(px, noise, 1.0).pz();
   } catch (const invalid_parameter& error) {
     rethrow_as_flag(error);
   }
 }
 
-void add_setting_options(CLI::App& command, SettingFlags& flags) {
-  flags.snr_db_option = command.add_option("--snr-db", flags.snr_db, "channel SNR in dB");
-  flags.snr_option =
-      command.add_option("--snr", flags.snr, "channel SNR, linear (instead of --snr-db)");
-  flags.snr_db_option->excludes(flags.snr_option);
+Setting SettingFlags::setting() const {
+  const double noise = noise_power();
+  try {
+    return Setting(px, noise, !std::isnan(snr) ? snr : from_db(snr_db));
+  } catch (const invalid_parameter& error) {
+    rethrow_as_flag(error);
+  }
+}
+
+void add_setting_options(CLI::App& command, SettingFlags& flags, bool with_snr) {
+  if (with_snr) {
+    flags.snr_db_option = command.add_option("--snr-db", flags.snr_db, "channel SNR in dB");
+    flags.snr_option =
+        command.add_option("--snr", flags.snr, "channel SNR, linear (instead of --snr-db)");
+    flags.snr_db_option->excludes(flags.snr_option);
+  }
   command.add_option("--px", flags.px, "source power P_X")->capture_default_str();
   flags.pz_option = command.add_option("--pz", flags.pz, "SI noise power P_Z (Y = X + Z)");
   flags.si_correlation_option =

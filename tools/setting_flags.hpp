@@ -21,10 +21,13 @@ struct SettingFlags {
   void require_given() const;
   /// The validated setting; bad values throw std::invalid_argument naming the flag.
   Setting setting() const;
+  /// Just P_Z, from --pz or from --si-correlation and --px (validated the same way).
+  double noise_power() const;
 };
 
-/// Registers --snr-db, --snr, --px, --pz and --si-correlation on `command`.
-void add_setting_options(CLI::App& command, SettingFlags& flags);
+/// Registers --snr-db, --snr (unless `with_snr` is false), --px, --pz and --si-correlation on
+/// `command`.
+void add_setting_options(CLI::App& command, SettingFlags& flags, bool with_snr = true);
 
 /// Library errors name the parameter ("snr_db"); on the command line it is the flag
 /// ("--snr-db"): rethrows `error` as std::invalid_argument worded with the flag.
