@@ -141,4 +141,25 @@ TEST(CliTable, JournalOfAnotherJobIsNotOverwritten) {
   std::remove((out + ".partial").c_str());
 }
 
+TEST(CliPlot, DrawsThePictureAndWritesItsData) {
+  const std::string picture = testing::TempDir() + "modjscc_sdr.svg";
+  const CliRun r = run_cli("plot sdr --si-correlation 0.9 --snr-db 0,10 --quiet --out " + picture);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(read_file(picture).find("<svg"), std::string::npos);
+  const std::string data = read_file(testing::TempDir() + "modjscc_sdr.csv");
+  EXPECT_NE(data.find("\nsnr_db,no_si_db,linear_db,optimized_lattice_db,optimized_centroid_db,"
+                      "chen_tuncel_db,kochman_zamir_mmse_db,kochman_zamir_linear_db,two_sided_db\n"
+                      "0,"),
+            std::string::npos)
+      << data;
+  EXPECT_EQ(lines(data), 4);
+  const CliRun bad = run_cli("plot sdr --pz 0.1 --out picture.gif");
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.err.find("--out = 'picture.gif' must end in .png or .svg"), std::string::npos)
+      << bad.err;
+  const CliRun missing = run_cli("plot sdr --out x.png");
+  EXPECT_EQ(missing.status, 2);
+  EXPECT_NE(missing.err.find("--pz or --si-correlation"), std::string::npos) << missing.err;
+}
+
 }  // namespace

@@ -9,21 +9,25 @@
 
 namespace modjscc::cli {
 
-Record optimize_record(const Setting& setting, const optimize::EncoderSearchResult& result) {
-  return {{"snr_db", to_db(setting.snr())},
-          {"px", setting.px()},
-          {"pz", setting.pz()},
-          {"representative", to_string(result.representative)},
+Record optimum_fields(const optimize::EncoderSearchResult& result) {
+  return {{"representative", to_string(result.representative)},
           {"alpha", result.alpha},
           {"beta", result.beta},
           {"delta", result.delta},
           {"power", result.power},
           {"sdr", result.sdr},
-          {"sdr_db", to_db(result.sdr)},
-          {"sdr_linear", sdr_linear(setting)},
-          {"sdr_two_sided", sdr_two_sided(setting)},
-          {"evaluations", result.evaluations},
-          {"status", to_string(result.status)}};
+          {"sdr_db", to_db(result.sdr)}};
+}
+
+Record optimize_record(const Setting& setting, const optimize::EncoderSearchResult& result) {
+  Record record{{"snr_db", to_db(setting.snr())}, {"px", setting.px()}, {"pz", setting.pz()}};
+  const Record optimum = optimum_fields(result);
+  record.insert(record.end(), optimum.begin(), optimum.end());
+  record.insert(record.end(), {{"sdr_linear", sdr_linear(setting)},
+                               {"sdr_two_sided", sdr_two_sided(setting)},
+                               {"evaluations", result.evaluations},
+                               {"status", to_string(result.status)}});
+  return record;
 }
 
 namespace {
@@ -80,11 +84,7 @@ void add_optimize_command(CLI::App& app) {
       "the modulo encoder (alpha, beta, Delta) of highest SDR under E[A^2] <= 1, with the "
       "exact MMSE decoder (global search, then local polish)");
   add_setting_options(*command, flags->setting);
-  command
-      ->add_option("--representative", flags->representative,
-                   "cell representative: lattice (t_k = k Delta) or centroid (Gaussian centroid)")
-      ->check(CLI::IsMember({"lattice", "centroid"}))
-      ->capture_default_str();
+  add_representative_option(*command, flags->representative);
   command->add_flag("--json", flags->json, "print one JSON object instead of the summary");
   command->callback([flags] {
     flags->setting.require_given();

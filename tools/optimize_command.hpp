@@ -8,6 +8,10 @@
 
 namespace modjscc::cli {
 
+/// The fields every optimum record shares: representative, alpha, beta, delta, power, sdr,
+/// sdr_db.
+Record optimum_fields(const optimize::EncoderSearchResult& result);
+
 /// The record of `modjscc optimize --json`: snr_db, px, pz, representative, alpha, beta, delta,
 /// power, sdr, sdr_db, sdr_linear, sdr_two_sided, evaluations, status.
 Record optimize_record(const Setting& setting, const optimize::EncoderSearchResult& result);

@@ -161,6 +161,17 @@ void run_plot(const PlotFlags& flags, const std::string& title_prefix) {
   std::printf("wrote %s and %s\n", flags.out.c_str(), data_path.c_str());
 }
 
+// --out (the picture; its data go beside it) and --quiet.
+void add_picture_options(CLI::App& command, PlotFlags& flags) {
+  CLI::Option* out = command.add_option(
+      "--out", flags.out, "picture, .png or .svg; its data go to the same name with .csv");
+  if (flags.out.empty())
+    out->required();
+  else
+    out->capture_default_str();
+  command.add_flag("--quiet", flags.quiet, "no progress bar on stderr");
+}
+
 }  // namespace
 
 void add_plot_commands(CLI::App& app) {
@@ -174,9 +185,7 @@ void add_plot_commands(CLI::App& app) {
   add_setting_options(*sdr, flags->setting, false);
   sdr->add_option("--snr-db", flags->snr_db, "SNR grid in dB: START:STOP:STEP or a comma list")
       ->capture_default_str();
-  sdr->add_option("--out", flags->out, "picture, .png or .svg; the data go to the same name .csv")
-      ->required();
-  sdr->add_flag("--quiet", flags->quiet, "no progress bar on stderr");
+  add_picture_options(*sdr, *flags);
   sdr->callback([flags] {
     if (flags->setting.pz_option->count() + flags->setting.si_correlation_option->count() == 0)
       throw CLI::RequiredError("--pz or --si-correlation");
@@ -193,9 +202,7 @@ void add_plot_commands(CLI::App& app) {
       "(P_Z/P_X = 0.2346, though the caption says 1/9), SNR 7..16 dB");
   fig2->out = "fig2.png";
   fig2->snr_db = "7:16:0.5";
-  fig2_command->add_option("--out", fig2->out, "picture, .png or .svg (data: same name .csv)")
-      ->capture_default_str();
-  fig2_command->add_flag("--quiet", fig2->quiet, "no progress bar on stderr");
+  add_picture_options(*fig2_command, *fig2);
   fig2_command->callback([fig2] {
     fig2->setting.px = 1.0;
     fig2->setting.si_correlation = 0.9;

@@ -192,11 +192,7 @@ void add_sdr_command(CLI::App& app) {
   auto* beta = sdr->add_option("--beta", flags->beta, "coefficient of the modulo residual");
   auto* delta =
       sdr->add_option("--delta", flags->delta, "cell width Delta > 0 (normalized source)");
-  sdr->add_option("--representative", flags->representative,
-                  "cell representative: lattice (t_k = k Delta, the paper's formula) or centroid "
-                  "(Gaussian centroid, the authors' code)")
-      ->check(CLI::IsMember({"lattice", "centroid"}))
-      ->capture_default_str();
+  add_representative_option(*sdr, flags->representative);
   sdr->add_flag("--normalize", flags->normalize, "rescale (alpha, beta) to unit power E[A^2] = 1");
   sdr->add_flag("--json", flags->json, "print one JSON object instead of the summary");
   sdr->add_option("--relative-tolerance", flags->tolerance,

@@ -44,6 +44,15 @@ void add_setting_options(CLI::App& command, SettingFlags& flags, bool with_snr) 
   flags.pz_option->excludes(flags.si_correlation_option);
 }
 
+void add_representative_option(CLI::App& command, std::string& representative) {
+  command
+      .add_option("--representative", representative,
+                  "cell representative: lattice (t_k = k Delta, the paper's formula) or centroid "
+                  "(Gaussian centroid, the authors' code)")
+      ->check(CLI::IsMember({"lattice", "centroid"}))
+      ->capture_default_str();
+}
+
 void rethrow_as_flag(const invalid_parameter& error) {
   std::string flag = "--" + error.name();
   for (char& c : flag)

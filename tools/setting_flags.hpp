@@ -29,6 +29,9 @@ struct SettingFlags {
 /// `command`.
 void add_setting_options(CLI::App& command, SettingFlags& flags, bool with_snr = true);
 
+/// Registers --representative lattice|centroid (default lattice) on `command`.
+void add_representative_option(CLI::App& command, std::string& representative);
+
 /// Library errors name the parameter ("snr_db"); on the command line it is the flag
 /// ("--snr-db"): rethrows `error` as std::invalid_argument worded with the flag.
 [[noreturn]] void rethrow_as_flag(const invalid_parameter& error);

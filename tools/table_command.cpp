@@ -9,9 +9,11 @@
 #include "grid_range.hpp"
 #include "modjscc/core/closed_forms.hpp"
 #include "modjscc/optimize/encoder_search.hpp"
+#include "optimize_command.hpp"
 #include "output.hpp"
 #include "progress.hpp"
 #include "row_journal.hpp"
+#include "setting_flags.hpp"
 #include "version.hpp"
 
 // Rows are computed in parallel over grid points, each optimization single-threaded (so the
@@ -35,19 +37,15 @@ struct GridPoint {
 Record table_record(const GridPoint& point, const optimize::EncoderSearchResult& r) {
   const Setting setting = Setting::from_snr_db(1.0, from_db(-point.px_over_pz_db), point.snr_db);
   const double px_over_pz = 1.0 / setting.si_noise_ratio();
-  return {{"snr_db", point.snr_db},
-          {"px_over_pz_db", point.px_over_pz_db},
-          {"rho", px_over_pz / (1 + px_over_pz)},
-          {"representative", to_string(r.representative)},
-          {"alpha", r.alpha},
-          {"beta", r.beta},
-          {"delta", r.delta},
-          {"power", r.power},
-          {"sdr", r.sdr},
-          {"sdr_db", to_db(r.sdr)},
-          {"sdr_linear", sdr_linear(setting)},
-          {"sdr_two_sided", sdr_two_sided(setting)},
-          {"status", to_string(r.status)}};
+  Record record{{"snr_db", point.snr_db},
+                {"px_over_pz_db", point.px_over_pz_db},
+                {"rho", px_over_pz / (1 + px_over_pz)}};
+  const Record optimum = optimum_fields(r);
+  record.insert(record.end(), optimum.begin(), optimum.end());
+  record.insert(record.end(), {{"sdr_linear", sdr_linear(setting)},
+                               {"sdr_two_sided", sdr_two_sided(setting)},
+                               {"status", to_string(r.status)}});
+  return record;
 }
 
 // The start time, or SOURCE_DATE_EPOCH when set (the reproducible-builds convention), so that
@@ -156,11 +154,7 @@ void add_table_command(CLI::App& app) {
   command->add_option("--format", flags->format, "csv (with a provenance line) or jsonl")
       ->check(CLI::IsMember({"csv", "jsonl"}))
       ->capture_default_str();
-  command
-      ->add_option("--representative", flags->representative,
-                   "cell representative: lattice or centroid")
-      ->check(CLI::IsMember({"lattice", "centroid"}))
-      ->capture_default_str();
+  add_representative_option(*command, flags->representative);
   command->add_flag("--quiet", flags->quiet, "no progress bar on stderr");
   command->callback([flags] { run_table(*flags); });
 }
