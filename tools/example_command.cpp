@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "modjscc/core/closed_forms.hpp"
+#include "modjscc/optimize/encoder_search.hpp"
 #include "modjscc/quadrature/power.hpp"
 #include "modjscc/quadrature/sdr.hpp"
 
@@ -23,10 +24,23 @@ void run_example() {
   };
   std::printf(
       "modjscc example: the paper's Fig. 2 setting, SI correlation rho_c = %.2f "
-      "(P_Z/P_X = %.6f), SNR = %.1f dB\n\n",
+      "(P_Z/P_X = %.6f), SNR = %.1f dB\n"
+      "  encoders as (Delta, alpha, beta); SDR with the exact MMSE decoder E[X|B,Y]\n\n",
       rho_c, setting.si_noise_ratio(), snr_db);
   std::printf("  %-40s %-14s %-10s %-10s %s\n", "scheme", "representative", "E[A^2]", "SDR (dB)",
               "error bound (dB)");
+  for (Representative representative : {Representative::lattice, Representative::centroid}) {
+    optimize::EncoderSearchOptions options;
+    options.representative = representative;
+    const auto best = optimize::optimize_encoder(setting, options);
+    char name[96];
+    std::snprintf(name, sizeof name, "optimized (%.4f, %.4f, %.4f)", best.delta, best.alpha,
+                  best.beta);
+    std::printf("  %-40s %-14s %-10.6f %-10.6f %.1e   (%s, %ld SDR evaluations)\n", name,
+                to_string(representative).c_str(), best.power, 10 * std::log10(best.sdr),
+                10 * std::log10(1 + best.sdr_error_estimate / best.sdr),
+                optimize::to_string(best.status).c_str(), best.evaluations);
+  }
   for (const Row& row : rows) {
     const double power = quadrature::encoder_power(row.encoder);
     const ModuloEncoder unit = row.encoder.scaled(1.0 / std::sqrt(power));
