@@ -108,7 +108,7 @@ double worst_loss_db(Representative representative, int points, unsigned seed) {
     options.representative = representative;
     const double optimum = modjscc::optimize::optimize_encoder(s, options).sdr;
     const double loss = modjscc::to_db(optimum / modjscc::quadrature::sdr_modulo(f, s).sdr);
-    EXPECT_LE(loss, 0.05) << "SNR " << snr_db << " dB, P_X/P_Z " << si_db << " dB";
+    EXPECT_LE(loss, 0.01) << "SNR " << snr_db << " dB, P_X/P_Z " << si_db << " dB";
     worst = std::max(worst, loss);
   }
   return worst;

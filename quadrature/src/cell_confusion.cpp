@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "modjscc/quadrature/logistic_normal.hpp"
 #include "modjscc/quadrature/trapezoid.hpp"
 
 // The integrand in d is sum_k p_k (mu_k - mubar)^2 = sum_{i<j} (mu_i - mu_j)^2 p_i p_j / p with
@@ -54,6 +55,46 @@ LogBounds log_pair_bounds(const std::vector<CellComponent>& c, std::size_t i, st
                                (c[k].centre - c[i].centre) * (c[j].centre - c[k].centre) / spread);
   }
   return {envelope, integral};
+}
+
+// Neighbours far apart in d (g = gap/sqrt(S) >= 6) share their mass where every other cell is
+// negligible. Their integral is then the two-cell closed form
+//   integral p_i p_j / (p_i + p_j) dd = sqrt(a_i a_j) exp(-g^2/8) half_sech_mean(rho, g),
+// rho = log(a_i/a_j), which the other cells lower by at most
+//   sum_k integral p_k p_i p_j / (p_i + p_j)^2 <= sum_k integral p_k min(p_i/p_j, p_j/p_i),
+// a Gaussian integral each: a_k (a_i/a_j) exp(-gap (c_k - c_j)/S) for a cell k above the pair,
+// mirrored below. Returns the closed form and that bound, or nothing when g is too small.
+struct SeparatedPair {
+  bool applies = false;
+  double value = 0, bound = 0;
+};
+
+SeparatedPair separated_pair(const std::vector<CellComponent>& c, std::size_t i, double spread,
+                             double tiny) {
+  const std::size_t j = i + 1, n = c.size();
+  const double gap = c[j].centre - c[i].centre, g = gap / std::sqrt(spread);
+  if (!(g >= 6.0)) return {};
+  const double rho = c[i].log_weight - c[j].log_weight;
+  SeparatedPair pair;
+  pair.applies = true;
+  pair.value =
+      std::exp(0.5 * (c[i].log_weight + c[j].log_weight) - g * g / 8) * half_sech_mean(rho, g);
+  // The terms fall with the distance to the pair (log weights <= 0): stop once even the
+  // remaining cells at the current distance would add less than `tiny`, and count them so.
+  auto side = [&](std::size_t k, double log_ratio, double distance, std::size_t remaining) {
+    const double ceiling = std::exp(log_ratio - gap * distance / spread);
+    if (ceiling * static_cast<double>(remaining) < tiny) {
+      pair.bound += ceiling * static_cast<double>(remaining);
+      return false;
+    }
+    pair.bound += std::exp(c[k].log_weight) * ceiling;
+    return true;
+  };
+  for (std::size_t k = j + 1; k < n; ++k)
+    if (!side(k, rho, c[k].centre - c[j].centre, n - k)) break;
+  for (std::size_t k = i; k-- > 0;)
+    if (!side(k, -rho, c[i].centre - c[k].centre, k + 1)) break;
+  return pair;
 }
 
 // The log weights log p_k(d) of the cells near d, walking outwards from [low, high]: cells are
@@ -250,11 +291,34 @@ Sample cell_confusion(std::vector<CellComponent>& components, double spread, dou
   }
   error += truncation * static_cast<double>(pairs.size());
 
+  // Well-separated neighbours have a closed form (separated_pair), when the other cells leave
+  // it a small share of this pair's budget.
+  thread_local std::vector<SeparatedPair> closed;
+  closed.assign(pairs.size(), SeparatedPair{});
+  std::size_t numeric = pairs.size();
+  if (neighbours_only) {
+    const double pair_budget = 0.05 * absolute / static_cast<double>(pairs.size());
+    for (std::size_t p = 0; p < pairs.size(); ++p) {
+      const double squared = pairs[p].difference * pairs[p].difference;
+      SeparatedPair& c = closed[p];
+      c = separated_pair(components, pairs[p].i, spread, 1e-3 * pair_budget / squared);
+      if (c.applies && squared * c.bound <= pair_budget) {
+        c.value *= squared;
+        c.bound *= squared;
+        --numeric;
+      } else {
+        c.applies = false;
+      }
+    }
+  }
+
   TrapezoidOptions trapezoid;
   trapezoid.relative_tolerance = options.relative;
   // Two ways to the same integral; take the cheaper. Pair by pair, each bump costs ~40 nodes
-  // of the sinh rule; all at once, the uniform rule needs steps of ~0.2 of the sharpest bump.
-  const double pairwise_cost = 40.0 * static_cast<double>(pairs.size());
+  // of the sinh rule (or one closed form); all at once, the uniform rule needs steps of ~0.2
+  // of the sharpest bump.
+  const double pairwise_cost =
+      40.0 * static_cast<double>(numeric) + static_cast<double>(pairs.size() - numeric);
   const double joint_cost = (to - from) / (0.2 * sharpest);
   if (!neighbours_only || joint_cost < pairwise_cost) {
     trapezoid.absolute_tolerance = 0.5 * absolute;
@@ -270,7 +334,14 @@ Sample cell_confusion(std::vector<CellComponent>& components, double spread, dou
   const double norm = inv_sqrt_2pi / sd;
   trapezoid.absolute_tolerance = 0.5 * absolute / static_cast<double>(pairs.size());
   double value = 0;
-  for (const PairBound& pair : pairs) {
+  for (std::size_t p = 0; p < pairs.size(); ++p) {
+    const PairBound& pair = pairs[p];
+    if (closed[p].applies) {
+      // The closed form overstates by at most the bound: take the middle.
+      value += closed[p].value - 0.5 * closed[p].bound;
+      error += 0.5 * closed[p].bound;
+      continue;
+    }
     // (mu_i - mu_j)^2 p_i p_j / p at d. The weights are at most 1 (log weights <= 0), so they
     // are exponentiated directly; below e^-700 everything is negligible.
     auto pair_term = [&](double d) {
