@@ -22,6 +22,9 @@ namespace {
 
 constexpr double negligible_log_ratio = 46.0;  // terms below e^-46 of the largest are skipped
 constexpr double inv_sqrt_2pi = 0.39894228040143267794;
+// On the joint grid a cell's Gaussian is followed until it falls below e^-60 of the heaviest
+// cell (weights are relative to it): what is left is far below any tolerance asked.
+constexpr double negligible_weight = 8.75651076269652e-27;
 
 // A pair of cells, bounds on its contribution, and where its bump lies in d.
 struct PairBound {
@@ -164,7 +167,7 @@ void spread_on_grid(const std::vector<CellComponent>& cells, double spread, doub
         ratio *= decay;
         --m;
       }
-      for (; m >= 0 && m < nodes && weight > 1e-300; m += direction) {
+      for (; m >= 0 && m < nodes && weight > negligible_weight; m += direction) {
         const double deviation = c.mean - pivot[m];
         mass[m] += weight;
         moment1[m] += weight * deviation;

@@ -10,8 +10,8 @@ namespace modjscc::quadrature {
 namespace {
 
 constexpr double pi = 3.14159265358979323846;
-constexpr double cached_reach = 100.0;  // |rho| the cached steps serve
-constexpr double margin = 32.0;         // nats of accuracy: absolute error ~1e-14
+constexpr double small_reach = 24.0, cached_reach = 100.0;  // |rho| the cached steps serve
+constexpr double margin = 32.0;  // nats of accuracy: absolute error ~1e-14
 
 // The trapezoidal sum h [f(0)/2 + sum_m f(m h)] of f(w) = sech(pi w) cos(w rho) exp(-g^2 w^2/2).
 // The aliasing error is ~exp(-2 pi b/h) |f| on Im w = b = 0.45, where |cos(w rho)| grows like
@@ -74,19 +74,22 @@ double half_sech_mean(double rho, double g) {
   require_finite("rho", rho);
   if (!(g >= 4.0) || !std::isfinite(g)) throw invalid_parameter("g", g, "[4, inf)");
   rho = std::abs(rho);  // even in rho
-  if (rho > cached_reach) {
-    const FourierSum sum(g, rho);
-    return sum(rho, sech_table(sum.step(), sum.count()));
+  // Small |rho| (the common case) allows a coarser step: two cached reaches, exact beyond.
+  const double reach = rho <= small_reach ? small_reach : rho <= cached_reach ? cached_reach : rho;
+  const FourierSum sum(g, reach);
+  if (reach > cached_reach) return sum(rho, sech_table(sum.step(), sum.count()));
+  // Tables of the steps asked last on this thread, long enough (values depend only on step).
+  struct Table {
+    double step = -1;
+    std::vector<double> values;
+  };
+  thread_local Table tables[4];
+  Table& table = tables[static_cast<std::size_t>(sum.step() * 1e6) % 4];
+  if (table.step != sum.step() || table.values.size() < sum.count()) {
+    table.values = sech_table(sum.step(), std::max(sum.count(), table.values.size()));
+    table.step = sum.step();
   }
-  const FourierSum sum(g, cached_reach);
-  // The table for the last step asked, long enough for it (values depend only on the step).
-  thread_local double table_step = -1;
-  thread_local std::vector<double> table;
-  if (table_step != sum.step() || table.size() < sum.count()) {
-    table = sech_table(sum.step(), std::max(sum.count(), table.size()));
-    table_step = sum.step();
-  }
-  return sum(rho, table);
+  return sum(rho, table.values);
 }
 
 }  // namespace modjscc::quadrature

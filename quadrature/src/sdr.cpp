@@ -198,7 +198,9 @@ SdrResult sdr_modulo(const ModuloEncoder& encoder, const Setting& setting,
       if (point > 0) points.push_back(point);
     return points;
   };
-  const std::vector<double> breakpoints = positive_half(true);
+  // The tail refinements guard against errors of ~1e-9 that the panel estimates can miss:
+  // needed only when that much accuracy is asked.
+  const std::vector<double> breakpoints = positive_half(options.relative_tolerance < 1e-7);
   const double length = breakpoints.back() - breakpoints.front();
   AdaptiveOptions outer;
   outer.max_panels = options.max_panels;
