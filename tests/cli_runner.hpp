@@ -41,4 +41,12 @@ inline int lines(const std::string& text) {
   return count;
 }
 
+/// Bad input: exit status 2 and one line on stderr that contains `expected`.
+inline void expect_usage_error(const std::string& arguments, const std::string& expected) {
+  const CliRun r = run_cli(arguments);
+  EXPECT_EQ(r.status, 2) << arguments;
+  EXPECT_EQ(lines(r.err), 1) << arguments << "\n" << r.err;
+  EXPECT_NE(r.err.find(expected), std::string::npos) << arguments << "\n" << r.err;
+}
+
 }  // namespace modjscc::test

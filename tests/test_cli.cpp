@@ -9,6 +9,7 @@
 namespace {
 
 using modjscc::test::CliRun;
+using modjscc::test::expect_usage_error;
 using modjscc::test::lines;
 using modjscc::test::run_cli;
 
@@ -86,12 +87,7 @@ TEST(Cli, BadInputIsOneLineNamingTheFlagAndExitsTwo) {
       {base + " --delta 2 --representative middle", "--representative"},
       {"sdr --snr-db 10 --pz 1 --alpha 0 --beta 1.6 --delta 0.001", "outside supported range"},
   };
-  for (const auto& [arguments, expected] : cases) {
-    const CliRun r = run_cli(arguments);
-    EXPECT_EQ(r.status, 2) << arguments;
-    EXPECT_EQ(lines(r.err), 1) << arguments << "\n" << r.err;
-    EXPECT_NE(r.err.find(expected), std::string::npos) << arguments << "\n" << r.err;
-  }
+  for (const auto& [arguments, expected] : cases) expect_usage_error(arguments, expected);
 }
 
 TEST(Cli, ExampleRunsAndVersionPrints) {

@@ -12,6 +12,7 @@
 namespace {
 
 using modjscc::test::CliRun;
+using modjscc::test::expect_usage_error;
 using modjscc::test::lines;
 using modjscc::test::run_cli;
 
@@ -54,12 +55,7 @@ TEST(CliOptimize, BadInputIsOneLineAndExitsTwo) {
       {"optimize --pz 0.1", "--snr-db or --snr"},
       {"optimize --snr-db 10 --pz 0.1 --representative middle", "--representative"},
   };
-  for (const auto& [arguments, expected] : cases) {
-    const CliRun r = run_cli(arguments);
-    EXPECT_EQ(r.status, 2) << arguments;
-    EXPECT_EQ(lines(r.err), 1) << arguments << "\n" << r.err;
-    EXPECT_NE(r.err.find(expected), std::string::npos) << arguments << "\n" << r.err;
-  }
+  for (const auto& [arguments, expected] : cases) expect_usage_error(arguments, expected);
 }
 
 TEST(CliTable, MalformedGridsAreRefusedBeforeAnyWork) {
@@ -76,10 +72,7 @@ TEST(CliTable, MalformedGridsAreRefusedBeforeAnyWork) {
       {"--px-over-pz-db 1e6", "--px-over-pz-db"},
   };
   for (const auto& [arguments, expected] : cases) {
-    const CliRun r = run_cli("table " + arguments + " --out " + out);
-    EXPECT_EQ(r.status, 2) << arguments;
-    EXPECT_EQ(lines(r.err), 1) << arguments << "\n" << r.err;
-    EXPECT_NE(r.err.find(expected), std::string::npos) << arguments << "\n" << r.err;
+    expect_usage_error("table " + arguments + " --out " + out, expected);
     EXPECT_TRUE(read_file(out).empty() && read_file(out + ".partial").empty()) << arguments;
   }
 }
