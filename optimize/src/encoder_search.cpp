@@ -140,10 +140,11 @@ StageOutcome run_stage(nlopt::algorithm algorithm, UnitPowerObjective& objective
   if (algorithm == nlopt::GN_DIRECT_L) {
     opt.set_ftol_abs(tolerance);
   } else {
-    // log SDR is accurate to ~tolerance; ask a little more of x than that supports.
-    opt.set_ftol_abs(0.1 * tolerance);
-    opt.set_xtol_abs({1e-9, 1e-9});
-    opt.set_initial_step({0.02, 0.05});
+    // log SDR is accurate to ~tolerance, so steps that gain less are noise; near the optimum
+    // log SDR is quadratic in x, so x to 1e-6 leaves it within ~1e-12 of the peak.
+    opt.set_ftol_abs(tolerance);
+    opt.set_xtol_abs({1e-6, 1e-6});
+    opt.set_initial_step({0.01, 0.02});  // the leaders lie close to their peaks
   }
   std::vector<double> x{start.theta, start.log_delta};
   double value = 0;
@@ -203,6 +204,7 @@ EncoderSearchResult optimize_encoder(const Setting& setting, const EncoderSearch
     throw invalid_parameter("local_evaluations", options.local_evaluations, "[10, inf)");
   require_open_interval("search_tolerance", options.search_tolerance, 1e-14, 1e-2);
   require_open_interval("polish_tolerance", options.polish_tolerance, 1e-14, 1e-2);
+  require_open_interval("final_tolerance", options.final_tolerance, 1e-14, 1e-2);
   const auto started = std::chrono::steady_clock::now();
   nlopt::srand(20261213);  // DIRECT-L and BOBYQA draw no random numbers; seeded all the same
 
@@ -217,8 +219,15 @@ EncoderSearchResult optimize_encoder(const Setting& setting, const EncoderSearch
     const std::vector<Evaluated> global = objective.history();
     objective.reset_best();
     StageOutcome best_outcome;
-    for (const Point& start :
-         distinct_leaders(global, static_cast<std::size_t>(options.polish_starts))) {
+    const std::vector<Point> leaders =
+        distinct_leaders(global, static_cast<std::size_t>(options.polish_starts));
+    // Near pure modulo (theta = pi/2) the SDR has two ridges, alpha > 0 and alpha < 0, whose
+    // peaks differ by up to 1e-4 at high SNR and sit nearly mirrored in alpha: once the
+    // leaders are polished, the mirror of the best point starts one more polish.
+    for (std::size_t k = 0; k <= leaders.size(); ++k) {
+      const Point best = objective.best().point;
+      if (k == leaders.size() && std::abs(pi - 2 * best.theta) < 1e-3) break;  // its own mirror
+      const Point start = k < leaders.size() ? leaders[k] : Point{pi - best.theta, best.log_delta};
       const double before = objective.best().log_sdr;
       const StageOutcome polish =
           run_stage(nlopt::LN_BOBYQA, objective, start, options.polish_tolerance,
@@ -248,7 +257,7 @@ EncoderSearchResult optimize_encoder(const Setting& setting, const EncoderSearch
     result.delta = encoder.delta();
     result.power = power;
     quadrature::SdrOptions accurate;
-    accurate.relative_tolerance = options.polish_tolerance;
+    accurate.relative_tolerance = options.final_tolerance;
     accurate.parallel = options.parallel;
     const auto sdr = quadrature::sdr_modulo(result.encoder(), setting, accurate);
     result.sdr = sdr.sdr;
@@ -262,7 +271,7 @@ EncoderSearchResult optimize_encoder(const Setting& setting, const EncoderSearch
   // result is the linear scheme itself, stated plainly rather than as an odd-looking Delta.
   const double linear = sdr_linear(setting);
   if (result.status != SearchStatus::failed &&
-      result.sdr <= linear * (1 + options.polish_tolerance) + result.sdr_error_estimate) {
+      result.sdr <= linear * (1 + options.final_tolerance) + result.sdr_error_estimate) {
     result.alpha = result.beta = 1.0;
     result.delta = options.max_delta;
     result.power = quadrature::encoder_power(result.encoder());

@@ -106,9 +106,11 @@ class DistortionIntegrand {
     for (long i = 1; i < pieces; ++i)
       points.push_back(from + (to - from) * static_cast<double>(i) / static_cast<double>(pieces));
     std::sort(points.begin(), points.end());
-    // Transitions closer than twice their width blur into one: one breakpoint serves them all.
+    // Transitions closer than 20 widths share one breakpoint: where many cells switch within a
+    // few widths (fine partitions at strong SI) a breakpoint each would force hundreds of panels
+    // that the adaptive refinement does not need.
     const double width = sd_ * gain_;
-    const double merge = 2.0 * width;
+    const double merge = 20.0 * width;
     std::vector<double> kept;
     for (double p : points) {
       if (p < from || p > to) continue;
@@ -198,9 +200,9 @@ SdrResult sdr_modulo(const ModuloEncoder& encoder, const Setting& setting,
       if (point > 0) points.push_back(point);
     return points;
   };
-  // The tail refinements guard against errors of ~1e-9 that the panel estimates can miss:
+  // The tail refinements guard against errors of ~3e-9 that the panel estimates can miss:
   // needed only when that much accuracy is asked.
-  const std::vector<double> breakpoints = positive_half(options.relative_tolerance < 1e-7);
+  const std::vector<double> breakpoints = positive_half(options.relative_tolerance < 1e-8);
   const double length = breakpoints.back() - breakpoints.front();
   AdaptiveOptions outer;
   outer.max_panels = options.max_panels;

@@ -24,9 +24,12 @@ struct EncoderSearchOptions {
   /// Local polishes, from the best distinct points of the global stage (at high SNR the SDR
   /// has shallow ripples in Delta, 1e-4 deep, and several nearby peaks).
   int polish_starts = 3;
-  /// Relative accuracy of the SDR during the global stage and during the polish.
+  /// Relative accuracy of the SDR during the global stage, during the polish (the optimum's
+  /// SDR is quadratic in the coefficients: 1e-8 places it well within 1e-7), and of the SDR
+  /// reported at the end.
   double search_tolerance = 1e-6;
-  double polish_tolerance = 1e-10;
+  double polish_tolerance = 1e-8;
+  double final_tolerance = 1e-10;
   /// OpenMP inside each SDR evaluation (the result does not depend on the thread count).
   bool parallel = true;
 };
