@@ -106,11 +106,12 @@ class DistortionIntegrand {
     for (long i = 1; i < pieces; ++i)
       points.push_back(from + (to - from) * static_cast<double>(i) / static_cast<double>(pieces));
     std::sort(points.begin(), points.end());
-    // Transitions closer than 20 widths share one breakpoint: where many cells switch within a
-    // few widths (fine partitions at strong SI) a breakpoint each would force hundreds of panels
-    // that the adaptive refinement does not need.
+    // Transitions closer than a few widths share one breakpoint. Fine partitions (strong SI)
+    // switch many cells within a few widths of each other: a breakpoint each would force
+    // hundreds of panels that the adaptive refinement does not need, so the distance grows with
+    // the number of cells, from 4 widths (about 10 cells) to 20 (80 and more).
     const double width = sd_ * gain_;
-    const double merge = 20.0 * width;
+    const double merge = std::clamp(0.25 * static_cast<double>(cells_.size()), 4.0, 20.0) * width;
     std::vector<double> kept;
     for (double p : points) {
       if (p < from || p > to) continue;
