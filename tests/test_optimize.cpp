@@ -19,10 +19,6 @@
 #include "modjscc/quadrature/power.hpp"
 #include "modjscc/quadrature/sdr.hpp"
 
-#ifndef MODJSCC_SLOW_TESTS
-#define MODJSCC_SLOW_TESTS 0
-#endif
-
 namespace {
 
 using modjscc::from_db;

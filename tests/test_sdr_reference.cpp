@@ -35,10 +35,6 @@
 #include "modjscc/quadrature/sdr.hpp"
 #include "reference_quadrature.hpp"
 
-#ifndef MODJSCC_SLOW_TESTS
-#define MODJSCC_SLOW_TESTS 0
-#endif
-
 namespace {
 
 using modjscc::ModuloEncoder;
