@@ -22,6 +22,7 @@ modjscc_add_test(test_posterior fast SOURCES test_posterior.cpp)
 modjscc_add_test(test_sdr_identities fast SOURCES test_sdr_identities.cpp)
 modjscc_add_test(test_kochman_zamir fast SOURCES test_kochman_zamir.cpp)
 modjscc_add_test(test_logistic_normal fast SOURCES test_logistic_normal.cpp)
+modjscc_add_test(test_control_cost fast SOURCES test_control_cost.cpp)
 # One source, two executables: the fast build runs a handful of reference points, the slow one
 # (MODJSCC_SLOW_TESTS) the full sweep and the long Monte Carlo runs.
 modjscc_add_test(test_sdr_reference fast SOURCES test_sdr_reference.cpp)

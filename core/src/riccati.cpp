@@ -1,0 +1,40 @@
+#include "modjscc/core/riccati.hpp"
+
+#include <cmath>
+
+#include "modjscc/core/invalid_parameter.hpp"
+
+namespace modjscc {
+
+RiccatiSolution steady_state_riccati(double lambda, double q, double r) {
+  require_finite("lambda", lambda);
+  require_non_negative("q", q);
+  require_positive("r", r);
+  // S = (b + sqrt(b^2 + 4 q r))/2, b = q + (lambda^2 - 1) r; for b < 0 the form 2qr/(sqrt - b)
+  // avoids the cancellation.
+  const double b = q + (lambda * lambda - 1) * r;
+  const double root = std::sqrt(b * b + 4 * q * r);
+  const double S = b >= 0 ? 0.5 * (b + root) : 2 * q * r / (root - b);
+  return {S, lambda * S / (S + r)};
+}
+
+RiccatiSchedule finite_horizon_riccati(double lambda, const std::vector<double>& q,
+                                       const std::vector<double>& r) {
+  require_finite("lambda", lambda);
+  if (r.empty() || q.size() != r.size() + 1)
+    throw invalid_parameter("q", static_cast<double>(q.size()),
+                            "[T+1 values for T = " + std::to_string(r.size()) + " >= 1 steps]");
+  for (double v : q) require_non_negative("q", v);
+  for (double v : r) require_positive("r", v);
+  const std::size_t horizon = r.size();
+  RiccatiSchedule schedule{std::vector<double>(horizon + 1), std::vector<double>(horizon)};
+  schedule.S[horizon] = q[horizon];
+  for (std::size_t t = horizon; t-- > 0;) {
+    const double next = schedule.S[t + 1];
+    schedule.L[t] = lambda * next / (next + r[t]);
+    schedule.S[t] = q[t] + lambda * lambda * r[t] * next / (next + r[t]);
+  }
+  return schedule;
+}
+
+}  // namespace modjscc

@@ -1,0 +1,130 @@
+// Riccati, steady states and the Theorem 1 / Theorem 2 costs against the reference values of
+// SPEC §2 (the paper's Fig. 3 setup), the recursions they solve, and bad input.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "modjscc/core/closed_forms.hpp"
+#include "modjscc/core/control_cost.hpp"
+#include "modjscc/core/invalid_parameter.hpp"
+#include "modjscc/core/riccati.hpp"
+
+namespace {
+
+using modjscc::ControlSetup;
+using modjscc::SiModel;
+using modjscc::SteadyState;
+
+// lambda = 2, sigma_W^2 = 1, SNR = 6 dB, q = 5, r = 1.
+const ControlSetup fig3(2.0, 1.0, std::pow(10.0, 0.6), 5.0, 1.0);
+
+void expect_relative(double value, double expected, double tolerance = 1e-9) {
+  EXPECT_NEAR(value, expected, tolerance * std::abs(expected));
+}
+
+TEST(Riccati, SteadyStateMatchesTheReference) {
+  const auto riccati = modjscc::steady_state_riccati(2.0, 5.0, 1.0);
+  expect_relative(riccati.S, 4 + std::sqrt(21.0), 1e-15);
+  expect_relative(riccati.L, 1.7912878475);
+  // It solves the Riccati equation.
+  expect_relative(riccati.S, 5 + 4 * riccati.S / (riccati.S + 1), 1e-15);
+}
+
+TEST(Riccati, FiniteHorizonConvergesToTheSteadyState) {
+  const std::vector<double> q(201, 5.0), r(200, 1.0);
+  const auto schedule = modjscc::finite_horizon_riccati(2.0, q, r);
+  ASSERT_EQ(schedule.S.size(), 201u);
+  EXPECT_EQ(schedule.S[200], 5.0);
+  expect_relative(schedule.S[0], 4 + std::sqrt(21.0), 1e-14);
+  expect_relative(schedule.L[0], 1.7912878475);
+  EXPECT_THROW(modjscc::finite_horizon_riccati(2.0, {1.0}, {1.0}), std::invalid_argument);
+  EXPECT_THROW(modjscc::finite_horizon_riccati(2.0, {1.0, 1.0}, {0.0}), std::invalid_argument);
+}
+
+TEST(SteadyState, SensorNoiseModelMatchesTheReference) {
+  const SiModel si = SiModel::sensor_noise(0.125);
+  const SteadyState both = modjscc::two_sided_steady_state(fig3, si);
+  expect_relative(both.P, 1.0900532965);
+  expect_relative(both.rho, 0.8971238543);
+  expect_relative(both.sdr, 48.4181407669);
+  expect_relative(both.cost, 9.2748092408);
+  const SteadyState linear = modjscc::linear_steady_state(fig3, si);
+  expect_relative(linear.P, 1.3414990317);
+  expect_relative(linear.sdr, 15.7130639590);
+  expect_relative(linear.cost, 11.2076554514);
+}
+
+TEST(SteadyState, CorrelationModelMatchesTheFig3Levels) {
+  const SiModel si = SiModel::correlation(0.9);
+  const double snr = std::pow(10.0, 0.6);
+  const SteadyState both = modjscc::two_sided_steady_state(fig3, si);
+  expect_relative(both.sdr, (1 + snr) / 0.19);
+  EXPECT_NEAR(both.cost, 9.968, 2e-3);
+  EXPECT_NEAR(10 * std::log10(both.cost), 9.99, 5e-3);
+  const SteadyState linear = modjscc::linear_steady_state(fig3, si);
+  expect_relative(linear.sdr, 1 + snr + 0.81 / 0.19);
+  EXPECT_NEAR(linear.cost, 14.446, 2e-3);
+  EXPECT_NEAR(10 * std::log10(linear.cost), 11.60, 5e-3);
+}
+
+TEST(SteadyState, GenericSolverAgreesWithTheClosedFormsAndSubstitutes) {
+  std::mt19937_64 rng(4);
+  std::uniform_real_distribution<double> unit(0, 1);
+  for (int i = 0; i < 200; ++i) {
+    const ControlSetup setup(0.5 + 2.5 * unit(rng), 0.1 + 2 * unit(rng),
+                             std::pow(10.0, (-5 + 35 * unit(rng)) / 10), 10 * unit(rng),
+                             0.1 + 9.9 * unit(rng));
+    const SiModel si = SiModel::sensor_noise(std::pow(10.0, -3 + 4 * unit(rng)));
+    for (bool two_sided : {true, false}) {
+      const double snr = setup.snr();
+      auto sdr = [&](double s2) { return two_sided ? (1 + snr) * (1 + 1 / s2) : 1 + snr + 1 / s2; };
+      SteadyState closed;
+      try {
+        closed = two_sided ? modjscc::two_sided_steady_state(setup, si)
+                           : modjscc::linear_steady_state(setup, si);
+      } catch (const modjscc::no_steady_state&) {
+        continue;
+      }
+      const SteadyState solved = modjscc::scheme_steady_state(setup, si, sdr);
+      expect_relative(solved.P, closed.P, 1e-12);
+      // Substitution: P = lambda^2 P/SDR(P) + sigma_W^2.
+      const double lambda2 = setup.lambda() * setup.lambda();
+      expect_relative(closed.P, lambda2 * closed.P / closed.sdr + setup.sigma_w2(), 1e-12);
+    }
+    // The benchmark's cost is below the linear scheme's.
+    EXPECT_LE(modjscc::two_sided_steady_state(setup, si).cost,
+              modjscc::linear_steady_state(setup, si).cost * (1 + 1e-12));
+  }
+}
+
+TEST(SteadyState, NoBoundWhenTheChannelCannotStabilize) {
+  // SDR = (1 + SNR)/(1 - rho_c^2) below lambda^2: no steady state.
+  const ControlSetup weak(5.0, 1.0, 0.5, 1.0, 1.0);
+  try {
+    modjscc::two_sided_steady_state(weak, SiModel::correlation(0.5));
+    ADD_FAILURE() << "no error";
+  } catch (const modjscc::no_steady_state& e) {
+    EXPECT_NE(std::string(e.what()).find("lambda^2 = 25"), std::string::npos) << e.what();
+  }
+}
+
+TEST(SteadyState, BadInputNamesTheParameter) {
+  auto named = [](auto make, const std::string& name) {
+    try {
+      make();
+      ADD_FAILURE() << "no error for " << name;
+    } catch (const modjscc::invalid_parameter& e) {
+      EXPECT_EQ(e.name(), name);
+    }
+  };
+  named([] { ControlSetup(2, 1, 4, -1, 1); }, "q");
+  named([] { ControlSetup(2, 1, 4, 1, 0); }, "r");
+  named([] { ControlSetup(2, 0, 4, 1, 1); }, "sigma_w2");
+  named([] { ControlSetup(NAN, 1, 4, 1, 1); }, "lambda");
+  named([] { ControlSetup(2, 1, -4, 1, 1); }, "snr");
+  named([] { SiModel::sensor_noise(0); }, "sigma_z2");
+  named([] { SiModel::correlation(1); }, "si_correlation");
+}
+
+}  // namespace
