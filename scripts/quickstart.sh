@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
-# First command of the README: install what is missing, build, run the built-in example.
+# First command of the README: install what is missing, build, run the main job on its built-in
+# default (the paper's Fig. 3 setup: optimized coefficients and both cost bounds).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
 bash scripts/build.sh
-./build/tools/modjscc example
+./build/tools/modjscc bounds

@@ -34,6 +34,9 @@ modjscc_add_test(test_optimize_slow slow SOURCES test_optimize.cpp
 modjscc_add_test(test_coefficient_table fast SOURCES test_coefficient_table.cpp)
 modjscc_add_test(test_coefficient_table_slow slow SOURCES test_coefficient_table.cpp
   DEFINITIONS MODJSCC_SLOW_TESTS=1)
+modjscc_add_test(test_steady_state fast SOURCES test_steady_state.cpp)
+modjscc_add_test(test_steady_state_slow slow SOURCES test_steady_state.cpp
+  DEFINITIONS MODJSCC_SLOW_TESTS=1)
 
 # The command-line tool, run as a user would (only when it is built).
 if(TARGET modjscc_cli)

@@ -91,7 +91,7 @@ TEST(Cli, BadInputIsOneLineNamingTheFlagAndExitsTwo) {
 }
 
 TEST(Cli, ExampleRunsAndVersionPrints) {
-  const CliRun example = run_cli("");
+  const CliRun example = run_cli("example");
   EXPECT_EQ(example.status, 0);
   EXPECT_NE(example.out.find("two-sided bound"), std::string::npos);
   const CliRun version = run_cli("--version");

@@ -134,6 +134,36 @@ TEST(CliTable, JournalOfAnotherJobIsNotOverwritten) {
   std::remove((out + ".partial").c_str());
 }
 
+TEST(CliBounds, DefaultIsTheFig3SetupAndJsonHasTheDocumentedKeys) {
+  const CliRun summary = run_cli("");  // `modjscc` alone: bounds on the paper's Fig. 3 setup
+  ASSERT_EQ(summary.status, 0) << summary.err;
+  EXPECT_NE(summary.out.find("lambda = 2, sigma_W^2 = 1, SNR = 6 dB, q = 5, r = 1"),
+            std::string::npos)
+      << summary.out;
+  EXPECT_NE(summary.out.find("Theorem 2"), std::string::npos);
+  const CliRun r = run_cli("bounds --sigma-z2 0.125 --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(json_keys(r.out),
+            "S,L,two_sided,P,rho,sdr,cost,linear,P,rho,sdr,cost,modulo,P,rho,sdr,cost,alpha,beta,"
+            "delta,power,impossibility,achievable,");
+  EXPECT_NE(r.out.find("\"impossibility\":9.27480924084"), std::string::npos) << r.out;
+}
+
+TEST(CliBounds, BadInputIsOneLineAndExitsTwo) {
+  const std::pair<std::string, std::string> cases[] = {
+      {"bounds --q -1", "--q = -1"},
+      {"bounds --r 0", "--r = 0"},
+      {"bounds --sigma-w2 0", "--sigma-w2 = 0"},
+      {"bounds --sigma-z2 -1", "--sigma-z2 = -1"},
+      {"bounds --lambda nan", "--lambda = nan"},
+      {"bounds --si-correlation 1.5", "--si-correlation = 1.5"},
+      {"bounds --alpha 1 --beta 1", "go together"},
+      {"bounds --alpha 0.8 --beta -1.15 --delta 3.15", "E[A^2] = 2.41"},
+      {"bounds --lambda 5 --snr-db -3 --si-correlation 0.5", "no finite steady-state cost"},
+  };
+  for (const auto& [arguments, expected] : cases) expect_usage_error(arguments, expected);
+}
+
 TEST(CliPlot, DrawsThePictureAndWritesItsData) {
   const std::string picture = testing::TempDir() + "modjscc_sdr.svg";
   const CliRun r = run_cli("plot sdr --si-correlation 0.9 --snr-db 0,10 --quiet --out " + picture);

@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 #include <iostream>
 
+#include "bounds_command.hpp"
 #include "example_command.hpp"
 #include "optimize_command.hpp"
 #include "plot_command.hpp"
@@ -16,6 +17,7 @@ int main(int argc, char** argv) {
       "LQG control-cost bounds"};
   app.set_version_flag("--version", modjscc::cli::version_line());
   app.require_subcommand(0, 1);
+  modjscc::cli::add_bounds_command(app);
   modjscc::cli::add_sdr_command(app);
   modjscc::cli::add_optimize_command(app);
   modjscc::cli::add_table_command(app);
@@ -23,7 +25,7 @@ int main(int argc, char** argv) {
   modjscc::cli::add_example_command(app);
   try {
     app.parse(argc, argv);
-    if (app.get_subcommands().empty()) modjscc::cli::run_example();
+    if (app.get_subcommands().empty()) modjscc::cli::run_default_bounds();
   } catch (const CLI::Success& e) {  // --help, --help-all, --version
     return app.exit(e);
   } catch (const CLI::ParseError& e) {

@@ -18,9 +18,7 @@ Record sdr_record(const SdrPoint& point, double relative_tolerance) {
   ModuloEncoder encoder = point.encoder;
   double power = quadrature::encoder_power(encoder);
   if (point.normalize) {
-    if (!(power > 0))
-      throw invalid_parameter("power", power, "(0, inf): cannot normalize a zero encoder");
-    encoder = encoder.scaled(1.0 / std::sqrt(power));
+    encoder = quadrature::scaled_to_unit_power(encoder);
     power = quadrature::encoder_power(encoder);
   }
   quadrature::SdrOptions options;

@@ -128,7 +128,7 @@ CoefficientTable CoefficientTable::shipped(Representative representative) {
 ModuloEncoder CoefficientTable::unit_power(const Optimum& o) const {
   const ModuloEncoder direction(std::cos(o.theta), std::sin(o.theta), std::exp(o.log_delta),
                                 representative_);
-  return direction.scaled(1.0 / std::sqrt(quadrature::encoder_power(direction)));
+  return quadrature::scaled_to_unit_power(direction);
 }
 
 ModuloEncoder CoefficientTable::at(double snr_db, double px_over_pz_db) const {

@@ -243,14 +243,9 @@ EncoderSearchResult optimize_encoder(const Setting& setting, const EncoderSearch
   result.status = outcome.status;
   result.message = outcome.message;
   if (std::isfinite(objective.best().log_sdr)) {
-    ModuloEncoder encoder = objective.encoder_at(objective.best().point);
-    // Re-check the constraint with the exact power; scaling by 1/sqrt(power) can leave it an
-    // ulp above 1, so scale once more when it does.
-    double power = quadrature::encoder_power(encoder);
-    for (int i = 0; i < 3 && power > 1.0; ++i) {
-      encoder = encoder.scaled(1.0 / std::sqrt(power) * (1.0 - 1e-15));
-      power = quadrature::encoder_power(encoder);
-    }
+    const ModuloEncoder encoder =
+        quadrature::capped_at_unit_power(objective.encoder_at(objective.best().point));
+    const double power = quadrature::encoder_power(encoder);
     const bool flip = encoder.beta() < 0 || (encoder.beta() == 0 && encoder.alpha() < 0);
     result.alpha = flip ? -encoder.alpha() : encoder.alpha();
     result.beta = flip ? -encoder.beta() : encoder.beta();

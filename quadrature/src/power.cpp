@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "modjscc/core/invalid_parameter.hpp"
 #include "modjscc/core/normal.hpp"
 
 namespace modjscc::quadrature {
@@ -17,6 +18,23 @@ double encoder_power(const ModuloEncoder& encoder) {
         std::exp(moments.log_mass) * (mean_output * mean_output + beta * beta * moments.variance);
   }
   return power;
+}
+
+ModuloEncoder capped_at_unit_power(const ModuloEncoder& encoder) {
+  ModuloEncoder capped = encoder;
+  double power = encoder_power(capped);
+  for (int i = 0; i < 3 && power > 1.0; ++i) {
+    capped = capped.scaled(1.0 / std::sqrt(power) * (1.0 - 1e-15));
+    power = encoder_power(capped);
+  }
+  return capped;
+}
+
+ModuloEncoder scaled_to_unit_power(const ModuloEncoder& encoder) {
+  const double power = encoder_power(encoder);
+  if (!(power > 0))
+    throw invalid_parameter("power", power, "(0, inf): an encoder that sends nothing");
+  return capped_at_unit_power(encoder.scaled(1.0 / std::sqrt(power)));
 }
 
 }  // namespace modjscc::quadrature

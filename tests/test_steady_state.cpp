@@ -1,0 +1,119 @@
+// Scheme 3 in steady state: the coupled solve of coefficients and fixed point, against the
+// SPEC bounds (Theorem 2 <= Theorem 1 <= linear), substitution, and the costs of the paper's
+// and the shipped tables' coefficients at their own fixed points.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "modjscc/core/control_cost.hpp"
+#include "modjscc/core/setting.hpp"
+#include "modjscc/optimize/coefficient_table.hpp"
+#include "modjscc/optimize/steady_state.hpp"
+#include "modjscc/quadrature/power.hpp"
+#include "modjscc/quadrature/sdr.hpp"
+
+namespace {
+
+using modjscc::ControlSetup;
+using modjscc::ModuloEncoder;
+using modjscc::Representative;
+using modjscc::SiModel;
+using modjscc::optimize::ModuloSteadyState;
+
+const ControlSetup fig3(2.0, 1.0, std::pow(10.0, 0.6), 5.0, 1.0);
+
+// P = lambda^2 P/SDR(P) + sigma_W^2 with the scheme's own SDR at P, to 1e-12.
+void expect_fixed_point(const ControlSetup& setup, const SiModel& si, const ModuloSteadyState& m) {
+  const ModuloEncoder f(m.alpha, m.beta, m.delta, m.representative);
+  modjscc::quadrature::SdrOptions accurate;
+  accurate.relative_tolerance = 1e-10;
+  const double sdr =
+      modjscc::quadrature::sdr_modulo(
+          f, modjscc::Setting(1.0, si.si_noise_ratio(m.state.P), setup.snr()), accurate)
+          .sdr;
+  const double lambda2 = setup.lambda() * setup.lambda();
+  EXPECT_NEAR(m.state.P, lambda2 * m.state.P / sdr + setup.sigma_w2(), 1e-12 * m.state.P);
+}
+
+void expect_ordered(const ControlSetup& setup, const SiModel& si, const ModuloSteadyState& m) {
+  EXPECT_LE(modjscc::two_sided_steady_state(setup, si).cost, m.state.cost);
+  EXPECT_LE(m.state.cost, modjscc::linear_steady_state(setup, si).cost * (1 + 1e-12));
+  EXPECT_LE(m.power, 1.0 + 1e-12);
+}
+
+TEST(ModuloSteadyState, Fig3CorrelationModelBeatsThePaperAndTableCoefficients) {
+  const SiModel si = SiModel::correlation(0.9);
+  const ModuloSteadyState best = modjscc::optimize::optimal_modulo_steady_state(fig3, si);
+  expect_ordered(fig3, si, best);
+  expect_fixed_point(fig3, si, best);
+  // The paper's tuples as centroid encoders, at unit power, and the shipped table's optimum.
+  const ModuloEncoder paper[] = {ModuloEncoder(0.8, -1.15, 3.15, Representative::centroid),
+                                 ModuloEncoder(0.75, -1.18, 3.2, Representative::centroid)};
+  const double px_over_pz_db = 10 * std::log10(0.81 / 0.19);
+  const ModuloEncoder table =
+      modjscc::optimize::CoefficientTable::shipped(Representative::lattice).at(6.0, px_over_pz_db);
+  for (const ModuloEncoder& f : {paper[0], paper[1], table}) {
+    const auto given = modjscc::optimize::modulo_steady_state(
+        fig3, si, modjscc::quadrature::scaled_to_unit_power(f));
+    EXPECT_LE(best.state.cost, given.state.cost * (1 + 1e-9));
+  }
+}
+
+TEST(ModuloSteadyState, Fig3SensorNoiseModelIsCoupled) {
+  const SiModel si = SiModel::sensor_noise(0.125);
+  const ModuloSteadyState best = modjscc::optimize::optimal_modulo_steady_state(fig3, si);
+  expect_ordered(fig3, si, best);
+  expect_fixed_point(fig3, si, best);
+  EXPECT_LT(best.coupling_gap, 1e-6);  // optimal for (nearly) the rho_inf it produces
+  EXPECT_GT(best.optimizations, 2);
+  // Coefficients optimized for another P do no better at their own fixed point.
+  const auto other =
+      modjscc::optimize::optimize_encoder(modjscc::Setting(1.0, 0.125 / 1.6, fig3.snr()));
+  const auto given = modjscc::optimize::modulo_steady_state(fig3, si, other.encoder());
+  EXPECT_LE(best.state.cost, given.state.cost * (1 + 1e-9));
+}
+
+TEST(ModuloSteadyState, GivenInadmissibleCoefficientsAreRefused) {
+  EXPECT_THROW(modjscc::optimize::modulo_steady_state(
+                   fig3, SiModel::correlation(0.9),
+                   ModuloEncoder(0.8, -1.15, 3.15, Representative::lattice)),
+               std::invalid_argument);
+}
+
+// Random setups over lambda 0.5..3, sigma_Z^2 1e-3..10 (model a) or rho_c (model b), SNR
+// -5..30 dB, q 0..10, r 0.1..10: impossibility <= modulo achievable <= linear achievable.
+void random_setups(int count, unsigned seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> unit(0, 1);
+  int checked = 0;
+  for (int i = 0; i < count; ++i) {
+    const ControlSetup setup(0.5 + 2.5 * unit(rng), 1.0, std::pow(10.0, (-5 + 35 * unit(rng)) / 10),
+                             10 * unit(rng), 0.1 + 9.9 * unit(rng));
+    const SiModel si = i % 2 ? SiModel::sensor_noise(std::pow(10.0, -3 + 4 * unit(rng)))
+                             : SiModel::correlation(0.1 + 0.89 * unit(rng));
+    try {
+      modjscc::linear_steady_state(setup, si);
+    } catch (const modjscc::no_steady_state&) {
+      continue;  // not even the linear scheme stabilizes: no achievable bound to compare
+    }
+    SCOPED_TRACE("setup " + std::to_string(i));
+    const ModuloSteadyState best = modjscc::optimize::optimal_modulo_steady_state(setup, si);
+    expect_ordered(setup, si, best);
+    expect_fixed_point(setup, si, best);
+    ++checked;
+  }
+  ::testing::Test::RecordProperty("setups_checked", checked);
+}
+
+#if !MODJSCC_SLOW_TESTS
+TEST(ModuloSteadyState, RandomSetupsAreOrdered) {
+  random_setups(8, 7);
+}
+#else
+TEST(ModuloSteadyStateSlow, RandomSetupsAreOrdered) {
+  random_setups(200, 8);
+}
+#endif
+
+}  // namespace

@@ -1,0 +1,185 @@
+#include "bounds_command.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "modjscc/core/control_cost.hpp"
+#include "modjscc/core/riccati.hpp"
+#include "modjscc/core/setting.hpp"
+#include "modjscc/optimize/steady_state.hpp"
+#include "modjscc/quadrature/power.hpp"
+#include "setting_flags.hpp"
+
+namespace modjscc::cli {
+namespace {
+
+// Defaults: the paper's Fig. 3 setup (lambda = 2, sigma_W^2 = 1, SNR = 6 dB, q = 5, r = 1) with
+// the SI model its curves were drawn with, rho_c = 0.9.
+struct BoundsFlags {
+  double lambda = 2, sigma_w2 = 1, snr_db = 6, q = 5, r = 1;
+  double sigma_z2 = NAN, si_correlation = 0.9;
+  double alpha = NAN, beta = NAN, delta = NAN;
+  std::string representative = "lattice";
+  bool normalize = false, json = false;
+  CLI::Option* sigma_z2_option = nullptr;
+};
+
+struct Bounds {
+  ControlSetup setup;
+  SiModel si;
+  RiccatiSolution riccati;
+  SteadyState two_sided, linear;
+  optimize::ModuloSteadyState modulo;
+  bool optimized;
+};
+
+Bounds compute(const BoundsFlags& flags) {
+  try {
+    const ControlSetup setup(flags.lambda, flags.sigma_w2, from_db(flags.snr_db), flags.q, flags.r);
+    const bool sensor = flags.sigma_z2_option && flags.sigma_z2_option->count() > 0;
+    const SiModel si =
+        sensor ? SiModel::sensor_noise(flags.sigma_z2) : SiModel::correlation(flags.si_correlation);
+    const int count = !std::isnan(flags.alpha) + !std::isnan(flags.beta) + !std::isnan(flags.delta);
+    const bool given = count > 0;
+    if (given && count < 3)
+      throw std::invalid_argument("--alpha, --beta and --delta go together (or none of them)");
+    Bounds b{setup,
+             si,
+             steady_state_riccati(setup.lambda(), setup.q(), setup.r()),
+             two_sided_steady_state(setup, si),
+             linear_steady_state(setup, si),
+             {},
+             !given};
+    if (given) {
+      ModuloEncoder encoder(flags.alpha, flags.beta, flags.delta,
+                            parse_representative(flags.representative));
+      const double power = quadrature::encoder_power(encoder);
+      if (flags.normalize)
+        encoder = quadrature::scaled_to_unit_power(encoder);
+      else if (power > 1 + 1e-12)
+        throw std::invalid_argument(
+            "the given coefficients have E[A^2] = " + format_number(power) +
+            " > 1: not admissible (--normalize rescales them to E[A^2] = 1)");
+      b.modulo = optimize::modulo_steady_state(setup, si, encoder);
+    } else {
+      optimize::EncoderSearchOptions options;
+      options.representative = parse_representative(flags.representative);
+      b.modulo = optimize::optimal_modulo_steady_state(setup, si, options);
+    }
+    return b;
+  } catch (const invalid_parameter& error) {
+    rethrow_as_flag(error);
+  }
+}
+
+nlohmann::ordered_json state_json(const SteadyState& s) {
+  return {{"P", s.P}, {"rho", s.rho}, {"sdr", s.sdr}, {"cost", s.cost}};
+}
+
+void print_json(const Bounds& b) {
+  nlohmann::ordered_json modulo = state_json(b.modulo.state);
+  modulo["alpha"] = b.modulo.alpha;
+  modulo["beta"] = b.modulo.beta;
+  modulo["delta"] = b.modulo.delta;
+  modulo["power"] = b.modulo.power;
+  const nlohmann::ordered_json out = {{"S", b.riccati.S},
+                                      {"L", b.riccati.L},
+                                      {"two_sided", state_json(b.two_sided)},
+                                      {"linear", state_json(b.linear)},
+                                      {"modulo", modulo},
+                                      {"impossibility", b.two_sided.cost},
+                                      {"achievable", b.modulo.state.cost}};
+  std::cout << out.dump() << "\n";
+}
+
+void print_summary(const Bounds& b) {
+  const auto& s = b.setup;
+  std::ostringstream out;
+  out.precision(10);
+  out << "modjscc bounds: steady-state LQG cost over an AWGN channel with SI at the controller\n"
+      << "  plant           lambda = " << s.lambda() << ", sigma_W^2 = " << s.sigma_w2()
+      << ", SNR = " << to_db(s.snr()) << " dB, q = " << s.q() << ", r = " << s.r() << "\n"
+      << "  SI              " << b.si.describe()
+      << (b.si.fixed_ratio() ? " (fixed SI ratio, the authors' code)"
+                             : " (sensor noise: the SI ratio moves with P)")
+      << "\n"
+      << "  Riccati         S = " << b.riccati.S << ", L = " << b.riccati.L << "\n\n";
+  char line[200];
+  std::snprintf(line, sizeof line, "  %-34s %-12s %-12s %-12s %s\n", "scheme", "P", "rho",
+                "SDR (dB)", "cost J");
+  out << line;
+  auto row = [&](const char* name, const SteadyState& state) {
+    std::snprintf(line, sizeof line, "  %-34s %-12.8g %-12.8g %-12.8g %.10g (%.4f dB)\n", name,
+                  state.P, state.rho, to_db(state.sdr), state.cost, to_db(state.cost));
+    out << line;
+  };
+  row("Scheme 1, two-sided SI (benchmark)", b.two_sided);
+  row("Scheme 2, linear", b.linear);
+  row("Scheme 3, modulo", b.modulo.state);
+  out << "\n  modulo encoder  " << to_string(b.modulo.representative)
+      << ", alpha = " << b.modulo.alpha << ", beta = " << b.modulo.beta
+      << ", Delta = " << b.modulo.delta << ", E[A^2] = " << b.modulo.power << "\n                  "
+      << b.modulo.message;
+  if (b.optimized)
+    out << " (" << b.modulo.optimizations << " optimizations, coupling gap "
+        << b.modulo.coupling_gap << ")";
+  out << "\n\n  Theorem 2, no scheme can beat     J >= " << b.two_sided.cost << " ("
+      << to_db(b.two_sided.cost) << " dB)\n"
+      << "  Theorem 1, the modulo scheme gets J  = " << b.modulo.state.cost << " ("
+      << to_db(b.modulo.state.cost) << " dB), linear " << b.linear.cost << " ("
+      << to_db(b.linear.cost) << " dB)\n";
+  std::cout << out.str();
+}
+
+void run_bounds(const BoundsFlags& flags) {
+  const Bounds b = compute(flags);
+  if (flags.json)
+    print_json(b);
+  else
+    print_summary(b);
+}
+
+}  // namespace
+
+void run_default_bounds() {
+  run_bounds(BoundsFlags{});
+}
+
+void add_bounds_command(CLI::App& app) {
+  auto flags = std::make_shared<BoundsFlags>();
+  CLI::App* command = app.add_subcommand(
+      "bounds",
+      "steady-state LQG costs: two-sided benchmark, linear and modulo schemes; Theorem 2 "
+      "(impossibility) and Theorem 1 (achievable, coefficients optimized jointly with rho_inf "
+      "unless given). Defaults: the paper's Fig. 3 setup");
+  command->add_option("--lambda", flags->lambda, "plant gain lambda")->capture_default_str();
+  command->add_option("--sigma-w2", flags->sigma_w2, "process noise variance sigma_W^2")
+      ->capture_default_str();
+  flags->sigma_z2_option = command->add_option(
+      "--sigma-z2", flags->sigma_z2,
+      "SI sensor noise variance sigma_Z^2 (the paper's text; the SI ratio moves with P)");
+  command
+      ->add_option("--si-correlation", flags->si_correlation,
+                   "SI as a fixed correlation rho_c with the normalized innovation (the "
+                   "authors' code, the paper's Figs. 3-5)")
+      ->capture_default_str()
+      ->excludes(flags->sigma_z2_option);
+  command->add_option("--snr-db", flags->snr_db, "channel SNR in dB")->capture_default_str();
+  command->add_option("--q", flags->q, "state cost weight q >= 0")->capture_default_str();
+  command->add_option("--r", flags->r, "control cost weight r > 0")->capture_default_str();
+  command->add_option("--alpha", flags->alpha,
+                      "given modulo coefficient alpha (with --beta, --delta)");
+  command->add_option("--beta", flags->beta, "given modulo coefficient beta");
+  command->add_option("--delta", flags->delta, "given cell width Delta");
+  add_representative_option(*command, flags->representative);
+  command->add_flag("--normalize", flags->normalize,
+                    "rescale the given (alpha, beta) to unit power E[A^2] = 1");
+  command->add_flag("--json", flags->json, "print one JSON object instead of the summary");
+  command->callback([flags] { run_bounds(*flags); });
+}
+
+}  // namespace modjscc::cli
