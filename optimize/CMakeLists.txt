@@ -1,5 +1,5 @@
 modjscc_add_library(optimize
-  SOURCES src/encoder_search.cpp src/coefficient_table.cpp src/steady_state.cpp
+  SOURCES src/encoder_search.cpp src/coefficient_table.cpp src/steady_state.cpp src/horizon.cpp
   DEPENDS modjscc::quadrature NLopt::nlopt OpenMP::OpenMP_CXX)
 # Where CoefficientTable::shipped() finds data/: the installed copy, then the source tree.
 include(GNUInstallDirs)

@@ -164,6 +164,18 @@ TEST(CliBounds, BadInputIsOneLineAndExitsTwo) {
   for (const auto& [arguments, expected] : cases) expect_usage_error(arguments, expected);
 }
 
+TEST(CliHorizon, WritesTheCostCurvesAndRefusesABadHorizon) {
+  const CliRun r = run_cli("horizon --horizon 5");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("\nT,two_sided_cost,linear_cost,modulo_cost\n1,"), std::string::npos)
+      << r.out;
+  EXPECT_EQ(lines(r.out), 7);
+  expect_usage_error("horizon --horizon 0", "--horizon = 0");
+  expect_usage_error("horizon", "--horizon is required");
+  expect_usage_error("horizon --horizon 5 --schedule weekly", "--schedule");
+  expect_usage_error("horizon --horizon 5 --q -2", "--q = -2");
+}
+
 TEST(CliPlot, DrawsThePictureAndWritesItsData) {
   const std::string picture = testing::TempDir() + "modjscc_sdr.svg";
   const CliRun r = run_cli("plot sdr --si-correlation 0.9 --snr-db 0,10 --quiet --out " + picture);

@@ -9,6 +9,7 @@
 #include "modjscc/core/control_cost.hpp"
 #include "modjscc/core/setting.hpp"
 #include "modjscc/optimize/coefficient_table.hpp"
+#include "modjscc/optimize/horizon.hpp"
 #include "modjscc/optimize/steady_state.hpp"
 #include "modjscc/quadrature/power.hpp"
 #include "modjscc/quadrature/sdr.hpp"
@@ -115,5 +116,41 @@ TEST(ModuloSteadyStateSlow, RandomSetupsAreOrdered) {
   random_setups(200, 8);
 }
 #endif
+
+}  // namespace
+
+namespace {
+
+TEST(HorizonCosts, FirstStepByHandAndConvergenceToTheSteadyState) {
+  const SiModel si = SiModel::correlation(0.9);
+  const auto costs = modjscc::optimize::horizon_costs(
+      fig3, si, 4000, modjscc::optimize::CoefficientSchedule::fixed);
+  ASSERT_EQ(costs.linear.size(), 4000u);
+  // T = 1: S_2 = q, S_1 = q + lambda^2 r q/(q + r), L_1 = lambda q/(q + r), P_{1|1} = 1/SDR.
+  const double q = 5, r = 1, lambda = 2, snr = fig3.snr();
+  const double S1 = q + lambda * lambda * r * q / (q + r), L1 = lambda * q / (q + r);
+  const double sdr = 1 + snr + 0.81 / 0.19;
+  EXPECT_NEAR(costs.linear[0], S1 + q + L1 * L1 * (q + r) / sdr, 1e-12);
+  // Jbar_T -> J_inf like 1/T.
+  const auto expect_converged = [](const std::vector<double>& c, double limit) {
+    EXPECT_NEAR(c.back(), limit, 2e-3 * limit);
+    EXPECT_LT(std::abs(c.back() - limit), std::abs(c[999] - limit) + 1e-9);
+  };
+  expect_converged(costs.two_sided, modjscc::two_sided_steady_state(fig3, si).cost);
+  expect_converged(costs.linear, modjscc::linear_steady_state(fig3, si).cost);
+  expect_converged(costs.modulo,
+                   modjscc::optimize::optimal_modulo_steady_state(fig3, si).state.cost);
+}
+
+TEST(HorizonCosts, SensorNoiseModelConvergesAndABadHorizonIsRefused) {
+  const SiModel si = SiModel::sensor_noise(0.125);
+  const auto fixed = modjscc::optimize::horizon_costs(
+      fig3, si, 200, modjscc::optimize::CoefficientSchedule::fixed);
+  EXPECT_NEAR(fixed.linear.back(), modjscc::linear_steady_state(fig3, si).cost,
+              2e-2 * fixed.linear.back());
+  EXPECT_THROW(
+      modjscc::optimize::horizon_costs(fig3, si, 0, modjscc::optimize::CoefficientSchedule::fixed),
+      std::invalid_argument);
+}
 
 }  // namespace

@@ -9,7 +9,8 @@ if(NOT git_result EQUAL 0 OR MODJSCC_GIT_REVISION STREQUAL "")
 endif()
 configure_file(version.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/version.cpp @ONLY)
 
-add_executable(modjscc_cli main.cpp setting_flags.cpp bounds_command.cpp sdr_command.cpp optimize_command.cpp
+add_executable(modjscc_cli main.cpp setting_flags.cpp control_flags.cpp bounds_command.cpp
+               horizon_command.cpp gnuplot.cpp sdr_command.cpp optimize_command.cpp
                table_command.cpp plot_command.cpp grid_range.cpp progress.cpp row_journal.cpp
                example_command.cpp output.cpp
                ${CMAKE_CURRENT_BINARY_DIR}/version.cpp)

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "control_flags.hpp"
 #include "modjscc/core/control_cost.hpp"
 #include "modjscc/core/riccati.hpp"
 #include "modjscc/core/setting.hpp"
@@ -17,15 +18,10 @@
 namespace modjscc::cli {
 namespace {
 
-// Defaults: the paper's Fig. 3 setup (lambda = 2, sigma_W^2 = 1, SNR = 6 dB, q = 5, r = 1) with
-// the SI model its curves were drawn with, rho_c = 0.9.
 struct BoundsFlags {
-  double lambda = 2, sigma_w2 = 1, snr_db = 6, q = 5, r = 1;
-  double sigma_z2 = NAN, si_correlation = 0.9;
+  ControlFlags control;
   double alpha = NAN, beta = NAN, delta = NAN;
-  std::string representative = "lattice";
   bool normalize = false, json = false;
-  CLI::Option* sigma_z2_option = nullptr;
 };
 
 struct Bounds {
@@ -38,11 +34,9 @@ struct Bounds {
 };
 
 Bounds compute(const BoundsFlags& flags) {
+  const ControlSetup setup = flags.control.setup();
+  const SiModel si = flags.control.si();
   try {
-    const ControlSetup setup(flags.lambda, flags.sigma_w2, from_db(flags.snr_db), flags.q, flags.r);
-    const bool sensor = flags.sigma_z2_option && flags.sigma_z2_option->count() > 0;
-    const SiModel si =
-        sensor ? SiModel::sensor_noise(flags.sigma_z2) : SiModel::correlation(flags.si_correlation);
     const int count = !std::isnan(flags.alpha) + !std::isnan(flags.beta) + !std::isnan(flags.delta);
     const bool given = count > 0;
     if (given && count < 3)
@@ -56,7 +50,7 @@ Bounds compute(const BoundsFlags& flags) {
              !given};
     if (given) {
       ModuloEncoder encoder(flags.alpha, flags.beta, flags.delta,
-                            parse_representative(flags.representative));
+                            parse_representative(flags.control.representative));
       const double power = quadrature::encoder_power(encoder);
       if (flags.normalize)
         encoder = quadrature::scaled_to_unit_power(encoder);
@@ -67,7 +61,7 @@ Bounds compute(const BoundsFlags& flags) {
       b.modulo = optimize::modulo_steady_state(setup, si, encoder);
     } else {
       optimize::EncoderSearchOptions options;
-      options.representative = parse_representative(flags.representative);
+      options.representative = parse_representative(flags.control.representative);
       b.modulo = optimize::optimal_modulo_steady_state(setup, si, options);
     }
     return b;
@@ -156,26 +150,11 @@ void add_bounds_command(CLI::App& app) {
       "steady-state LQG costs: two-sided benchmark, linear and modulo schemes; Theorem 2 "
       "(impossibility) and Theorem 1 (achievable, coefficients optimized jointly with rho_inf "
       "unless given). Defaults: the paper's Fig. 3 setup");
-  command->add_option("--lambda", flags->lambda, "plant gain lambda")->capture_default_str();
-  command->add_option("--sigma-w2", flags->sigma_w2, "process noise variance sigma_W^2")
-      ->capture_default_str();
-  flags->sigma_z2_option = command->add_option(
-      "--sigma-z2", flags->sigma_z2,
-      "SI sensor noise variance sigma_Z^2 (the paper's text; the SI ratio moves with P)");
-  command
-      ->add_option("--si-correlation", flags->si_correlation,
-                   "SI as a fixed correlation rho_c with the normalized innovation (the "
-                   "authors' code, the paper's Figs. 3-5)")
-      ->capture_default_str()
-      ->excludes(flags->sigma_z2_option);
-  command->add_option("--snr-db", flags->snr_db, "channel SNR in dB")->capture_default_str();
-  command->add_option("--q", flags->q, "state cost weight q >= 0")->capture_default_str();
-  command->add_option("--r", flags->r, "control cost weight r > 0")->capture_default_str();
+  add_control_options(*command, flags->control);
   command->add_option("--alpha", flags->alpha,
                       "given modulo coefficient alpha (with --beta, --delta)");
   command->add_option("--beta", flags->beta, "given modulo coefficient beta");
   command->add_option("--delta", flags->delta, "given cell width Delta");
-  add_representative_option(*command, flags->representative);
   command->add_flag("--normalize", flags->normalize,
                     "rescale the given (alpha, beta) to unit power E[A^2] = 1");
   command->add_flag("--json", flags->json, "print one JSON object instead of the summary");

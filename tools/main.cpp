@@ -5,6 +5,7 @@
 
 #include "bounds_command.hpp"
 #include "example_command.hpp"
+#include "horizon_command.hpp"
 #include "optimize_command.hpp"
 #include "plot_command.hpp"
 #include "sdr_command.hpp"
@@ -18,6 +19,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", modjscc::cli::version_line());
   app.require_subcommand(0, 1);
   modjscc::cli::add_bounds_command(app);
+  modjscc::cli::add_horizon_command(app);
   modjscc::cli::add_sdr_command(app);
   modjscc::cli::add_optimize_command(app);
   modjscc::cli::add_table_command(app);

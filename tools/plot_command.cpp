@@ -5,6 +5,7 @@
 #include <memory>
 #include <sstream>
 
+#include "gnuplot.hpp"
 #include "grid_range.hpp"
 #include "modjscc/core/closed_forms.hpp"
 #include "modjscc/optimize/encoder_search.hpp"
@@ -72,21 +73,12 @@ std::vector<double> sdr_row(const Setting& s) {
           to_db(sdr_two_sided(s))};
 }
 
-std::string extension_of(const std::string& path) {
-  const auto dot = path.rfind('.');
-  return dot == std::string::npos ? "" : path.substr(dot + 1);
-}
-
 void draw(const std::string& out, const std::string& title, const std::vector<double>& snrs,
           const std::vector<std::vector<double>>& rows) {
-  const std::string extension = extension_of(out);
   std::ostringstream script;
   script.precision(17);
-  script << (extension == "svg" ? "set terminal svg size 960,680 dynamic enhanced font 'Sans,12'\n"
-                                : "set terminal pngcairo size 1200,850 enhanced font 'Sans,12'\n");
-  const std::string temporary = out + ".tmp." + extension;
-  script << "set output '" << temporary << "'\n"
-         << "set title \"" << title << "\" noenhanced\n"
+  script << gnuplot_preamble("--out", out);
+  script << "set title \"" << title << "\" noenhanced\n"
          << "set xlabel 'SNR (dB)'\nset ylabel 'SDR (dB)'\nset grid\nset key top left noenhanced\n"
          << "$data << EOD\n";
   for (std::size_t i = 0; i < snrs.size(); ++i) {
@@ -105,22 +97,12 @@ void draw(const std::string& out, const std::string& title, const std::vector<do
            << (points ? "linespoints" : "lines") << " " << styles[c] << " title '"
            << curves[c].title << "'";
   }
-  script << "\nset output\n";
-  FILE* gnuplot = popen("gnuplot 2>&1", "w");
-  if (!gnuplot) throw std::runtime_error("cannot start gnuplot (is it installed?)");
-  const std::string text = script.str();
-  std::fwrite(text.data(), 1, text.size(), gnuplot);
-  const int status = pclose(gnuplot);
-  if (status != 0 || std::rename(temporary.c_str(), out.c_str()) != 0) {
-    std::remove(temporary.c_str());
-    throw std::runtime_error("gnuplot failed to draw '" + out + "' (is gnuplot installed?)");
-  }
+  run_gnuplot(script.str(), out);
 }
 
 void run_plot(const PlotFlags& flags, const std::string& title_prefix) {
-  const std::string extension = extension_of(flags.out);
-  if (extension != "png" && extension != "svg")
-    throw std::invalid_argument("--out = '" + flags.out + "' must end in .png or .svg");
+  gnuplot_preamble("--out", flags.out);  // checks the extension before any work
+  const std::string extension = flags.out.substr(flags.out.rfind('.') + 1);
   const auto snrs = parse_grid("--snr-db", flags.snr_db, -300, 300);
   const Setting base(flags.setting.px, flags.setting.noise_power(), 1.0);
   std::vector<Setting> settings;
