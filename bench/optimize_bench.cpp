@@ -7,14 +7,15 @@
 #include <string>
 
 #include "modjscc/optimize/encoder_search.hpp"
+#include "modjscc/optimize/steady_state.hpp"
 
 namespace {
 
 // args: SNR dB, P_X/P_Z dB, threads
 void BM_Optimize(benchmark::State& state) {
-  const auto setting = modjscc::Setting::from_snr_db(
-      1.0, modjscc::from_db(-static_cast<double>(state.range(1))),
-      static_cast<double>(state.range(0)));
+  const auto setting =
+      modjscc::Setting::from_snr_db(1.0, modjscc::from_db(-static_cast<double>(state.range(1))),
+                                    static_cast<double>(state.range(0)));
   const int threads = static_cast<int>(state.range(2));
   omp_set_num_threads(threads);
   modjscc::optimize::EncoderSearchOptions options;
@@ -39,6 +40,26 @@ void arguments(benchmark::internal::Benchmark* b) {
 }
 
 BENCHMARK(BM_Optimize)->Apply(arguments);
+
+// `modjscc bounds` on the paper's Fig. 3 setup: the jointly optimized modulo steady state with
+// the fixed-correlation SI model (arg 0, rho_c = 0.9) or the sensor-noise one (arg 1,
+// sigma_Z^2 = 1/8), on 2 threads.
+void BM_Fig3Bounds(benchmark::State& state) {
+  omp_set_num_threads(2);
+  const modjscc::ControlSetup fig3(2.0, 1.0, modjscc::from_db(6.0), 5.0, 1.0);
+  const modjscc::SiModel si = state.range(0) == 0 ? modjscc::SiModel::correlation(0.9)
+                                                  : modjscc::SiModel::sensor_noise(0.125);
+  for (auto _ : state) {
+    auto result = modjscc::optimize::optimal_modulo_steady_state(fig3, si);
+    benchmark::DoNotOptimize(result);
+  }
+}
+BENCHMARK(BM_Fig3Bounds)
+    ->Arg(0)
+    ->Arg(1)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(1);
 
 }  // namespace
 

@@ -7,4 +7,6 @@ bash scripts/install-deps.sh
 bash scripts/build.sh
 labels=()
 [[ "${1:-}" == "--fast" ]] && labels=(-L fast)
+# ctest runs tests side by side, each with OpenMP threads: idle threads must sleep, not spin.
+export OMP_WAIT_POLICY=passive
 ctest --test-dir build --output-on-failure --parallel "$(nproc)" "${labels[@]}"

@@ -2,6 +2,7 @@
 // SPEC §2 (the paper's Fig. 3 setup), the recursions they solve, and bad input.
 #include <gtest/gtest.h>
 
+#include <Eigen/Eigenvalues>
 #include <cmath>
 #include <random>
 
@@ -125,6 +126,35 @@ TEST(SteadyState, BadInputNamesTheParameter) {
   named([] { ControlSetup(2, 1, -4, 1, 1); }, "snr");
   named([] { SiModel::sensor_noise(0); }, "sigma_z2");
   named([] { SiModel::correlation(1); }, "si_correlation");
+}
+
+}  // namespace
+
+namespace {
+
+TEST(VectorRiccati, ReducesToTheScalarOneAndSolvesTheEquation) {
+  // Only the plant state costs and the integrator is cut off: the scalar solution.
+  Eigen::Matrix2d A;
+  A << 2, 0, 0, 0;
+  Eigen::Matrix2d Q = Eigen::Matrix2d::Zero();
+  Q(0, 0) = 5;
+  const auto vector = modjscc::steady_state_riccati(A, Eigen::Vector2d(1, 0), Q, 1.0);
+  const auto scalar = modjscc::steady_state_riccati(2.0, 5.0, 1.0);
+  EXPECT_NEAR(vector.S(0, 0), scalar.S, 1e-12 * scalar.S);
+  EXPECT_NEAR(vector.L(0), scalar.L, 1e-12 * scalar.L);
+  // The integral-action model: S is a fixed point of the step, symmetric, positive definite.
+  const Eigen::Matrix2d F = modjscc::integral_action_dynamics(1.5);
+  const Eigen::Vector2d B = modjscc::integral_action_input();
+  Eigen::Matrix2d W;
+  W << 1, 0, 0, 0.5;
+  const auto tracking = modjscc::steady_state_riccati(F, B, W, 0.3);
+  const auto again = modjscc::riccati_step(F, B, W, 0.3, tracking.S);
+  EXPECT_LT((again.S - tracking.S).cwiseAbs().maxCoeff(), 1e-11 * tracking.S.norm());
+  EXPECT_EQ(tracking.S(0, 1), tracking.S(1, 0));
+  EXPECT_GT(tracking.S.determinant(), 0);
+  // The closed loop A - B L is stable.
+  const Eigen::Matrix2d closed = F - B * tracking.L;
+  EXPECT_LT(closed.eigenvalues().cwiseAbs().maxCoeff(), 1.0);
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include <random>
 
 #include "modjscc/core/control_cost.hpp"
+#include "modjscc/core/riccati.hpp"
 #include "modjscc/core/setting.hpp"
 #include "modjscc/optimize/coefficient_table.hpp"
 #include "modjscc/optimize/horizon.hpp"
@@ -107,13 +108,53 @@ void random_setups(int count, unsigned seed) {
   ::testing::Test::RecordProperty("setups_checked", checked);
 }
 
+// Every coefficient set of a shipped table (or each `stride`-th one), at unit power and
+// evaluated at its own fixed point on the Fig. 3 setup, costs at least the joint optimum.
+void table_coefficients_cost_more(const SiModel& si, Representative representative,
+                                  std::size_t stride) {
+  modjscc::optimize::EncoderSearchOptions options;
+  options.representative = representative;
+  const ModuloSteadyState best = modjscc::optimize::optimal_modulo_steady_state(fig3, si, options);
+  const auto table = modjscc::optimize::CoefficientTable::shipped(representative);
+  int checked = 0;
+  double least = INFINITY;
+  const std::size_t columns = table.px_over_pz_db().size();
+  for (std::size_t i = 0; i < table.snr_db().size(); ++i)
+    for (std::size_t j = 0; j < columns; ++j) {
+      if ((i * columns + j) % stride != 0) continue;
+      const ModuloEncoder f = table.at(table.snr_db()[i], table.px_over_pz_db()[j]);
+      double cost;
+      try {
+        cost = modjscc::optimize::modulo_steady_state(fig3, si, f).state.cost;
+      } catch (const modjscc::no_steady_state&) {
+        continue;  // these coefficients do not even stabilize the loop
+      }
+      EXPECT_LE(best.state.cost, cost * (1 + 1e-9))
+          << "table row at SNR " << table.snr_db()[i] << " dB, P_X/P_Z " << table.px_over_pz_db()[j]
+          << " dB";
+      least = std::min(least, cost);
+      ++checked;
+    }
+  ::testing::Test::RecordProperty("rows_checked", checked);
+  ::testing::Test::RecordProperty("least_table_cost_over_optimum",
+                                  std::to_string(least / best.state.cost));
+}
+
 #if !MODJSCC_SLOW_TESTS
 TEST(ModuloSteadyState, RandomSetupsAreOrdered) {
   random_setups(8, 7);
 }
+TEST(ModuloSteadyState, ASampleOfTableCoefficientsCostsMore) {
+  table_coefficients_cost_more(SiModel::correlation(0.9), Representative::lattice, 97);
+}
 #else
 TEST(ModuloSteadyStateSlow, RandomSetupsAreOrdered) {
   random_setups(200, 8);
+}
+TEST(ModuloSteadyStateSlow, EveryTableCoefficientSetCostsMore) {
+  table_coefficients_cost_more(SiModel::correlation(0.9), Representative::lattice, 1);
+  table_coefficients_cost_more(SiModel::correlation(0.9), Representative::centroid, 1);
+  table_coefficients_cost_more(SiModel::sensor_noise(0.125), Representative::lattice, 23);
 }
 #endif
 
@@ -151,6 +192,48 @@ TEST(HorizonCosts, SensorNoiseModelConvergesAndABadHorizonIsRefused) {
   EXPECT_THROW(
       modjscc::optimize::horizon_costs(fig3, si, 0, modjscc::optimize::CoefficientSchedule::fixed),
       std::invalid_argument);
+}
+
+}  // namespace
+
+namespace {
+
+// The expected cost of a linear (Kalman) scheme by forward moment propagation, independent of
+// the backward completion of squares in horizon_costs: with Xhat_t = Xhat_{t|t} independent of
+// the error e_t (variance P_{t|t}), E[X_t^2] = E[Xhat_t^2] + P_{t|t}, U_t = -L_t Xhat_t,
+// Xhat_{t+1|t} = (lambda - L_t) Xhat_t, and the update adds variance P_{t+1|t} - P_{t+1|t+1}.
+double propagated_cost(const ControlSetup& setup, const SiModel& si, int T, bool two_sided) {
+  const double lambda = setup.lambda(), w = setup.sigma_w2(), q = setup.q(), r = setup.r();
+  const double gain = 1 + setup.snr();
+  std::vector<double> q_weights(T + 1, q), r_weights(T, r);
+  const auto riccati = modjscc::finite_horizon_riccati(lambda, q_weights, r_weights);
+  double predicted = w, estimate_power = 0, cost = 0;  // P_{t|t-1}, E[Xhat_{t|t-1}^2]
+  for (int t = 0; t < T; ++t) {
+    const double s2 = si.si_noise_ratio(predicted);
+    const double filtered = predicted / (two_sided ? gain * (1 + 1 / s2) : gain + 1 / s2);
+    estimate_power += predicted - filtered;  // E[Xhat_{t|t}^2]
+    const double L = riccati.L[t];
+    cost += q * (estimate_power + filtered) + r * L * L * estimate_power;
+    estimate_power *= (lambda - L) * (lambda - L);
+    predicted = lambda * lambda * filtered + w;
+  }
+  cost += q * (estimate_power + predicted);  // q_{T+1} E[X_{T+1}^2]
+  return cost / T;
+}
+
+TEST(HorizonCosts, LinearSchemesEqualTheExactExpectedCost) {
+  for (const SiModel& si : {SiModel::correlation(0.9), SiModel::sensor_noise(0.125)}) {
+    const auto costs = modjscc::optimize::horizon_costs(
+        fig3, si, 60, modjscc::optimize::CoefficientSchedule::fixed);
+    for (int T : {1, 2, 5, 20, 60}) {
+      EXPECT_NEAR(costs.two_sided[T - 1], propagated_cost(fig3, si, T, true),
+                  1e-12 * costs.two_sided[T - 1])
+          << si.describe() << ", T = " << T;
+      EXPECT_NEAR(costs.linear[T - 1], propagated_cost(fig3, si, T, false),
+                  1e-12 * costs.linear[T - 1])
+          << si.describe() << ", T = " << T;
+    }
+  }
 }
 
 }  // namespace

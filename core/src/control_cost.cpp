@@ -96,7 +96,7 @@ SteadyState scheme_steady_state(const ControlSetup& setup, const SiModel& si,
   // g(P) = P - lambda^2 P/SDR(P) - sigma_W^2: negative at P = sigma_W^2, positive once
   // SDR(P) > lambda^2 P/(P - sigma_W^2).
   auto g = [&](double P) { return P - lambda2 * P / sdr_of_ratio(si.si_noise_ratio(P)) - w; };
-  if (!(lower > 0 && upper > lower)) {
+  auto search_upwards = [&] {
     lower = w;
     upper = 2 * w;
     for (int i = 0; g(upper) <= 0; ++i, upper *= 2) {
@@ -105,13 +105,16 @@ SteadyState scheme_steady_state(const ControlSetup& setup, const SiModel& si,
         throw no_steady_state("no steady state: the scheme's SDR stays below lambda^2 = " +
                               format_number(lambda2) + " as P grows");
     }
-  }
+  };
+  if (!(lower > 0 && upper > lower)) search_upwards();
   double g_lower = g(lower), g_upper = g(upper);
+  if (!(g_lower <= 0 && g_upper >= 0)) {  // the hint does not bracket it: search instead
+    search_upwards();
+    g_lower = g(lower);
+    g_upper = g(upper);
+  }
   if (g_lower == 0) return state_at(setup, si, lower, sdr_of_ratio(si.si_noise_ratio(lower)));
   if (g_upper == 0) return state_at(setup, si, upper, sdr_of_ratio(si.si_noise_ratio(upper)));
-  if (!(g_lower < 0 && g_upper > 0))
-    throw std::invalid_argument("scheme_steady_state: [" + format_number(lower) + ", " +
-                                format_number(upper) + "] does not bracket the fixed point");
   std::uintmax_t iterations = 200;
   const auto [a, b] = boost::math::tools::toms748_solve(
       g, lower, upper, g_lower, g_upper, boost::math::tools::eps_tolerance<double>(50), iterations);

@@ -1,6 +1,8 @@
 #include "modjscc/core/riccati.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include "modjscc/core/invalid_parameter.hpp"
 
@@ -35,6 +37,43 @@ RiccatiSchedule finite_horizon_riccati(double lambda, const std::vector<double>&
     schedule.S[t] = q[t] + lambda * lambda * r[t] * next / (next + r[t]);
   }
   return schedule;
+}
+
+Eigen::Matrix2d integral_action_dynamics(double lambda) {
+  require_finite("lambda", lambda);
+  Eigen::Matrix2d A;
+  A << lambda, 0, -1, 1;
+  return A;
+}
+
+Eigen::Vector2d integral_action_input() {
+  return Eigen::Vector2d(1, 0);
+}
+
+VectorRiccatiSolution riccati_step(const Eigen::Matrix2d& A, const Eigen::Vector2d& B,
+                                   const Eigen::Matrix2d& Q, double R,
+                                   const Eigen::Matrix2d& next) {
+  require_positive("R", R);
+  const double denominator = B.dot(next * B) + R;
+  const Eigen::RowVector2d L = (B.transpose() * next * A) / denominator;
+  Eigen::Matrix2d S = Q + A.transpose() * next * A - (A.transpose() * next * B) * L;
+  S = 0.5 * (S + S.transpose());  // keep it exactly symmetric
+  return {S, L};
+}
+
+VectorRiccatiSolution steady_state_riccati(const Eigen::Matrix2d& A, const Eigen::Vector2d& B,
+                                           const Eigen::Matrix2d& Q, double R) {
+  Eigen::Matrix2d S = Q;
+  for (int step = 0; step < 100000; ++step) {
+    const VectorRiccatiSolution next = riccati_step(A, B, Q, R, S);
+    const double change = (next.S - S).cwiseAbs().maxCoeff();
+    S = next.S;
+    if (change <= 1e-14 * std::max(1.0, S.cwiseAbs().maxCoeff()))
+      return riccati_step(A, B, Q, R, S);
+  }
+  throw std::domain_error(
+      "the Riccati recursion does not settle (is (A, B) stabilizable and "
+      "the cost detectable?)");
 }
 
 }  // namespace modjscc

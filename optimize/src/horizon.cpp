@@ -59,21 +59,25 @@ HorizonCosts horizon_costs(const ControlSetup& setup, const SiModel& si, int hor
       filtered_variances(setup, si, horizon, [&](double s2, double) { return gain + 1 / s2; }));
   quadrature::SdrOptions accurate;
   accurate.relative_tolerance = 1e-10;
-  std::function<double(double, double)> modulo_sdr;
+  // The modulo SDR at a step's SI ratio: of the steady-state coefficients, or re-optimized.
+  std::function<double(double)> sdr_at;
   if (schedule == CoefficientSchedule::fixed) {
     const ModuloSteadyState steady = optimal_modulo_steady_state(setup, si, options);
     const ModuloEncoder encoder(steady.alpha, steady.beta, steady.delta, steady.representative);
-    modulo_sdr = [&, encoder](double s2, double) {
+    sdr_at = [&, encoder](double s2) {
       return quadrature::sdr_modulo(encoder, Setting(1.0, s2, setup.snr()), accurate).sdr;
     };
   } else {
-    // One optimization per distinct SI ratio (with a fixed ratio, one in all).
-    modulo_sdr = [&, cache = std::map<double, double>()](double s2, double) mutable {
-      const auto known = cache.find(s2);
-      if (known != cache.end()) return known->second;
-      return cache[s2] = optimize_encoder(Setting(1.0, s2, setup.snr()), options).sdr;
+    sdr_at = [&](double s2) {
+      return optimize_encoder(Setting(1.0, s2, setup.snr()), options).sdr;
     };
   }
+  // Once P has settled (or with a fixed ratio, from the start) the ratio repeats exactly: one
+  // evaluation per distinct ratio.
+  auto modulo_sdr = [&, cache = std::map<double, double>()](double s2, double) mutable {
+    const auto known = cache.find(s2);
+    return known != cache.end() ? known->second : cache[s2] = sdr_at(s2);
+  };
   costs.modulo = average_costs(setup, filtered_variances(setup, si, horizon, modulo_sdr));
   return costs;
 }

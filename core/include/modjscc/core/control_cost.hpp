@@ -69,9 +69,9 @@ SteadyState two_sided_steady_state(const ControlSetup& setup, const SiModel& si)
 SteadyState linear_steady_state(const ControlSetup& setup, const SiModel& si);
 
 /// The fixed point of a scheme given its SDR as a function of s2 = P_Z/P_X (SPEC §2), by a
-/// bracketed root solve (TOMS 748) to 1e-15 relative; [lower, upper] must bracket it when given
-/// (lower > 0), else it is found from sigma_W^2 upwards. Throws no_steady_state when there is
-/// none.
+/// bracketed root solve (TOMS 748) to 1e-15 relative. [lower, upper], when given (lower > 0),
+/// is a hint; where it does not bracket the fixed point, the bracket is found from sigma_W^2
+/// upwards. Throws no_steady_state when there is none.
 SteadyState scheme_steady_state(const ControlSetup& setup, const SiModel& si,
                                 const std::function<double(double)>& sdr_of_ratio, double lower = 0,
                                 double upper = 0);

@@ -3,6 +3,7 @@
 /// The scalar LQR Riccati recursion of SPEC §2 for X_{t+1} = lambda X_t + W_t + U_t with cost
 /// weights q_t (state) and r_t (control), finite horizon and steady state.
 
+#include <Eigen/Core>
 #include <vector>
 
 namespace modjscc {
@@ -26,5 +27,28 @@ struct RiccatiSchedule {
 };
 RiccatiSchedule finite_horizon_riccati(double lambda, const std::vector<double>& q,
                                        const std::vector<double>& r);
+
+/// The vector recursion for z_{t+1} = A z_t + B u_t + noise with cost z'Q z + R u^2 (the
+/// integral-action model of SPEC §3 item 5: z = (X, eta), A = [[lambda, 0], [-1, 1]],
+/// B = (1, 0)'): S_t = Q + A'S A - A'S B (B'S B + R)^-1 B'S A with S = S_{t+1}, and the gain
+/// L_t = (B'S B + R)^-1 B'S A, so u_t = -L_t zhat_t.
+struct VectorRiccatiSolution {
+  Eigen::Matrix2d S;
+  Eigen::RowVector2d L;
+};
+
+/// The integral-action model's A and B for plant gain lambda.
+Eigen::Matrix2d integral_action_dynamics(double lambda);
+Eigen::Vector2d integral_action_input();
+
+/// One backward step from S_{t+1}. Q symmetric positive semidefinite, R > 0.
+VectorRiccatiSolution riccati_step(const Eigen::Matrix2d& A, const Eigen::Vector2d& B,
+                                   const Eigen::Matrix2d& Q, double R, const Eigen::Matrix2d& next);
+
+/// The steady state, by iterating riccati_step from S = Q until it changes by less than 1e-14
+/// relative (at most 100000 steps; throws std::domain_error when it does not settle, e.g. an
+/// undetectable or unstabilizable pair).
+VectorRiccatiSolution steady_state_riccati(const Eigen::Matrix2d& A, const Eigen::Vector2d& B,
+                                           const Eigen::Matrix2d& Q, double R);
 
 }  // namespace modjscc
