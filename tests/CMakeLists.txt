@@ -23,27 +23,22 @@ modjscc_add_test(test_sdr_identities fast SOURCES test_sdr_identities.cpp)
 modjscc_add_test(test_kochman_zamir fast SOURCES test_kochman_zamir.cpp)
 modjscc_add_test(test_logistic_normal fast SOURCES test_logistic_normal.cpp)
 modjscc_add_test(test_control_cost fast SOURCES test_control_cost.cpp)
-# One source, two executables: the fast build runs a handful of reference points, the slow one
-# (MODJSCC_SLOW_TESTS) the full sweep and the long Monte Carlo runs.
-modjscc_add_test(test_sdr_reference fast SOURCES test_sdr_reference.cpp)
-modjscc_add_test(test_sdr_reference_slow slow SOURCES test_sdr_reference.cpp
-  DEFINITIONS MODJSCC_SLOW_TESTS=1)
-modjscc_add_test(test_optimize fast SOURCES test_optimize.cpp)
-modjscc_add_test(test_optimize_slow slow SOURCES test_optimize.cpp
-  DEFINITIONS MODJSCC_SLOW_TESTS=1)
-modjscc_add_test(test_coefficient_table fast SOURCES test_coefficient_table.cpp)
-modjscc_add_test(test_coefficient_table_slow slow SOURCES test_coefficient_table.cpp
-  DEFINITIONS MODJSCC_SLOW_TESTS=1)
-modjscc_add_test(test_steady_state fast SOURCES test_steady_state.cpp)
-modjscc_add_test(test_steady_state_slow slow SOURCES test_steady_state.cpp
-  DEFINITIONS MODJSCC_SLOW_TESTS=1)
+# One source, two executables: the fast build runs a subset (a handful of reference points,
+# settings or setups), the slow one (MODJSCC_SLOW_TESTS) the full validation.
+function(modjscc_add_test_pair name)
+  modjscc_add_test(${name} fast SOURCES ${name}.cpp)
+  modjscc_add_test(${name}_slow slow SOURCES ${name}.cpp DEFINITIONS MODJSCC_SLOW_TESTS=1)
+endfunction()
+modjscc_add_test_pair(test_sdr_reference)
+modjscc_add_test_pair(test_optimize)
+modjscc_add_test_pair(test_coefficient_table)
+modjscc_add_test_pair(test_steady_state)
 
 # The command-line tool, run as a user would (only when it is built).
 if(TARGET modjscc_cli)
-  modjscc_add_test(test_cli fast SOURCES test_cli.cpp
-    DEFINITIONS MODJSCC_CLI_PATH="$<TARGET_FILE:modjscc_cli>")
-  add_dependencies(test_cli modjscc_cli)
-  modjscc_add_test(test_cli_search fast SOURCES test_cli_search.cpp
-    DEFINITIONS MODJSCC_CLI_PATH="$<TARGET_FILE:modjscc_cli>")
-  add_dependencies(test_cli_search modjscc_cli)
+  foreach(name test_cli test_cli_search)
+    modjscc_add_test(${name} fast SOURCES ${name}.cpp
+      DEFINITIONS MODJSCC_CLI_PATH="$<TARGET_FILE:modjscc_cli>")
+    add_dependencies(${name} modjscc_cli)
+  endforeach()
 endif()
