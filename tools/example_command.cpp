@@ -43,7 +43,7 @@ void run_example() {
   }
   for (const Row& row : rows) {
     const double power = quadrature::encoder_power(row.encoder);
-    const ModuloEncoder unit = row.encoder.scaled(1.0 / std::sqrt(power));
+    const ModuloEncoder unit = quadrature::scaled_to_unit_power(row.encoder);
     const auto result = quadrature::sdr_modulo(unit, setting);
     std::printf("  %-40s %-14s %-10.6f %-10.6f %.1e   (scaled to E[A^2] = 1)\n", row.name,
                 to_string(row.encoder.representative()).c_str(), power, 10 * std::log10(result.sdr),

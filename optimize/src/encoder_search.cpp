@@ -72,11 +72,6 @@ class UnitPowerObjective {
                          options_.representative);
   }
 
-  ModuloEncoder encoder_at(Point p) const {
-    const ModuloEncoder direction = direction_at(p);
-    return direction.scaled(1.0 / std::sqrt(quadrature::encoder_power(direction)));
-  }
-
   double operator()(Point p, double tolerance) {
     quadrature::SdrOptions sdr_options;
     sdr_options.relative_tolerance = tolerance;
@@ -84,10 +79,13 @@ class UnitPowerObjective {
     ++evaluations_;
     // A pure quantizer (beta = 0) whose central cell holds the whole source sends nothing at
     // any power: the decoder has the SI alone.
+    const ModuloEncoder direction = direction_at(p);
+    const double power = quadrature::encoder_power(direction);
     const double value =
-        quadrature::encoder_power(direction_at(p)) < 1e-200
-            ? std::log(1 + 1 / setting_.si_noise_ratio())
-            : std::log(quadrature::sdr_modulo(encoder_at(p), setting_, sdr_options).sdr);
+        power < 1e-200 ? std::log(1 + 1 / setting_.si_noise_ratio())
+                       : std::log(quadrature::sdr_modulo(direction.scaled(1.0 / std::sqrt(power)),
+                                                         setting_, sdr_options)
+                                      .sdr);
     history_.push_back({p, value});
     if (value > best_.log_sdr) best_ = {p, value};
     return value;
@@ -244,7 +242,7 @@ EncoderSearchResult optimize_encoder(const Setting& setting, const EncoderSearch
   result.message = outcome.message;
   if (std::isfinite(objective.best().log_sdr)) {
     const ModuloEncoder encoder =
-        quadrature::capped_at_unit_power(objective.encoder_at(objective.best().point));
+        quadrature::scaled_to_unit_power(objective.direction_at(objective.best().point));
     const double power = quadrature::encoder_power(encoder);
     const bool flip = encoder.beta() < 0 || (encoder.beta() == 0 && encoder.alpha() < 0);
     result.alpha = flip ? -encoder.alpha() : encoder.alpha();

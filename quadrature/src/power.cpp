@@ -20,6 +20,9 @@ double encoder_power(const ModuloEncoder& encoder) {
   return power;
 }
 
+namespace {
+
+// `encoder` itself when E[A^2] <= 1, else scaled down until the closed form gives <= 1.
 ModuloEncoder capped_at_unit_power(const ModuloEncoder& encoder) {
   ModuloEncoder capped = encoder;
   double power = encoder_power(capped);
@@ -29,6 +32,8 @@ ModuloEncoder capped_at_unit_power(const ModuloEncoder& encoder) {
   }
   return capped;
 }
+
+}  // namespace
 
 ModuloEncoder scaled_to_unit_power(const ModuloEncoder& encoder) {
   const double power = encoder_power(encoder);

@@ -12,12 +12,9 @@ namespace modjscc::quadrature {
 /// |x| = 12 carry less than 1e-32 of the mass and are left out.
 double encoder_power(const ModuloEncoder& encoder);
 
-/// `encoder` itself when E[A^2] <= 1, else scaled down until the closed form gives <= 1 (a
-/// scaling by 1/sqrt(E[A^2]) can land an ulp above 1).
-ModuloEncoder capped_at_unit_power(const ModuloEncoder& encoder);
-
-/// `encoder` scaled to E[A^2] = 1 (never above). Throws invalid_parameter for an encoder that
-/// sends nothing (E[A^2] = 0).
+/// `encoder` scaled to E[A^2] = 1, never above: a scaling by 1/sqrt(E[A^2]) can land an ulp
+/// above 1, and is then repeated on what the closed form gives. Throws invalid_parameter for an
+/// encoder that sends nothing (E[A^2] = 0).
 ModuloEncoder scaled_to_unit_power(const ModuloEncoder& encoder);
 
 }  // namespace modjscc::quadrature
