@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <string>
 
 #include "modjscc/core/invalid_parameter.hpp"
 #include "modjscc/core/normal.hpp"
@@ -10,13 +11,10 @@ namespace modjscc::quadrature {
 namespace {
 
 constexpr double log_2pi = 1.83787706640934548356;
+constexpr double log_2 = 0.69314718055994530942;
 // Cells whose mass is provably below e^-50 of the largest one are not summed.
 constexpr double negligible_log_ratio = 50.0;
 constexpr long max_cells = 200000;
-
-double log_gaussian(double x, double variance) {
-  return -0.5 * (x * x / variance + std::log(variance) + log_2pi);
-}
 
 // Running log-domain sums of the mixture: total mass, first and second moments relative to a
 // fixed pivot (keeps the variance free of cancellation).
@@ -43,66 +41,82 @@ struct MixtureSum {
 
 }  // namespace
 
-PosteriorModel::PosteriorModel(const ModuloEncoder& encoder, const DecoderSetting& setting)
-    : encoder_(encoder), setting_(setting) {
+void validate(const DecoderSetting& setting) {
   require_finite("prior_mean", setting.prior_mean);
   require_positive("prior_variance", setting.prior_variance);
   require_positive("pz", setting.pz);
   require_positive("p_enc", setting.p_enc);
   require_positive("snr", setting.snr);
-  scale_ = std::sqrt(setting.p_enc);
-  gain_ = encoder.beta() / scale_;
-  noise_variance_ = 1.0 / setting.snr;
 }
 
-PosteriorMoments PosteriorModel::moments(double b, double y) const {
+ModuloPosterior::ModuloPosterior(const ModuloEncoder& encoder) : encoder_(encoder) {
+  for (long k = -cached_cells; k <= cached_cells; ++k)
+    offsets_[k + cached_cells] = encoder_.offset(k);
+}
+
+PosteriorMoments ModuloPosterior::moments(const DecoderSetting& setting, double b,
+                                          double y) const {
+  validate(setting);
   require_finite("b", b);
   require_finite("y", y);
+  const double scale = std::sqrt(setting.p_enc);
+  const double gain = encoder_.beta() / scale;  // slope of the encoder in x
+  const double noise_variance = 1.0 / setting.snr;
   // Prior times SI: N(x; mu_y, v_y), with evidence N(y; mu, v + P_Z).
-  const double v = setting_.prior_variance, pz = setting_.pz;
+  const double v = setting.prior_variance, pz = setting.pz;
   const double v_y = v * pz / (v + pz);
-  const double mu_y = v_y * (setting_.prior_mean / v + y / pz);
-  const double log_evidence_y = log_gaussian(y - setting_.prior_mean, v + pz);
-  // Times the channel on a cell: b = c_k + gain*x + N.
-  const double predictive_variance = noise_variance_ + gain_ * gain_ * v_y;
-  const double v_post = v_y * noise_variance_ / predictive_variance;
+  const double mu_y = v_y * (setting.prior_mean / v + y / pz);
+  // Times the channel on a cell: b = c_k + gain*x + N, predictive N(b; c_k + gain mu_y, s^2).
+  const double predictive_variance = noise_variance + gain * gain * v_y;
+  const double v_post = v_y * noise_variance / predictive_variance;
   const double sd_post = std::sqrt(v_post), sd_y = std::sqrt(v_y);
-  // Upper bound of any cell's log mass given only its prior mass: the channel density is at most
-  // 1/sqrt(2 pi sigma^2).
-  const double channel_bound = -0.5 * (std::log(noise_variance_) + log_2pi);
-
+  const double innovation_gain = v_y * gain / predictive_variance;
+  // Cell log masses below omit the common -log(2 pi s^2)/2 of the predictive density. An
+  // unseen cell's joint mass is at most its prior mass times the channel density's maximum
+  // 1/sqrt(2 pi sigma^2): in these units, its prior mass times sqrt(s^2 / sigma^2).
+  const double channel_bound = 0.5 * std::log(predictive_variance / noise_variance);
   MixtureSum sum;
   sum.pivot = mu_y;
   int cells = 0;
   auto add_cell = [&](long k) {
-    const double lower = scale_ * encoder_.cell_lower(k), upper = scale_ * encoder_.cell_upper(k);
-    const double offset = encoder_.offset(k);
-    const double residual = b - offset - gain_ * mu_y;
-    const double m = mu_y + v_y * gain_ * residual / predictive_variance;
+    const double lower = scale * encoder_.cell_lower(k), upper = scale * encoder_.cell_upper(k);
+    const double residual = b - offset(k) - gain * mu_y;
+    const double m = mu_y + innovation_gain * residual;
     const auto t = normal::truncated_moments((lower - m) / sd_post, (upper - m) / sd_post);
-    sum.add(log_gaussian(residual, predictive_variance) + t.log_mass, m + sd_post * t.mean,
+    sum.add(-0.5 * residual * residual / predictive_variance + t.log_mass, m + sd_post * t.mean,
             v_post * t.variance);
     ++cells;
   };
   // Walk outwards from the cell holding mu_y; stop in each direction once a cell's prior mass
-  // bound falls e^-50 below the best cell found (further cells have still less prior mass).
-  const long centre = encoder_.cell_index(mu_y / scale_);
+  // falls e^-50 below the best cell found (further cells have still less). The prior mass of a
+  // cell whose near end lies d > 0 standard deviations away is below Q(d) <= exp(-d^2/2)/2.
+  const long centre = encoder_.cell_index(mu_y / scale);
   add_cell(centre);
   for (int direction : {+1, -1}) {
     for (long k = centre + direction;; k += direction) {
       if (cells > max_cells)
         throw outside_supported_range("posterior needs more than " + std::to_string(max_cells) +
                                       " cells: outside supported range");
-      const double lower = scale_ * encoder_.cell_lower(k), upper = scale_ * encoder_.cell_upper(k);
-      const double prior_log_mass =
-          normal::log_interval_mass((lower - mu_y) / sd_y, (upper - mu_y) / sd_y);
-      if (prior_log_mass + channel_bound < sum.log_max - negligible_log_ratio) break;
+      const double near_end =
+          scale * (direction > 0 ? encoder_.cell_lower(k) : encoder_.cell_upper(k));
+      const double d = std::abs(near_end - mu_y) / sd_y;
+      if (-0.5 * d * d - log_2 + channel_bound < sum.log_max - negligible_log_ratio) break;
       add_cell(k);
     }
   }
   const double mean_offset = sum.first / sum.mass;
   const double variance = std::max(0.0, sum.second / sum.mass - mean_offset * mean_offset);
-  return {mu_y + mean_offset, variance, log_evidence_y + sum.log_max + std::log(sum.mass), cells};
+  const double y_deviation = y - setting.prior_mean;
+  const double log_evidence_y =
+      -0.5 * (y_deviation * y_deviation / (v + pz) + std::log(v + pz) + log_2pi);
+  const double log_channel_norm = -0.5 * (std::log(predictive_variance) + log_2pi);
+  return {mu_y + mean_offset, variance,
+          log_evidence_y + log_channel_norm + sum.log_max + std::log(sum.mass), cells};
+}
+
+PosteriorModel::PosteriorModel(const ModuloEncoder& encoder, const DecoderSetting& setting)
+    : posterior_(encoder), setting_(setting) {
+  validate(setting);
 }
 
 }  // namespace modjscc::quadrature

@@ -8,11 +8,13 @@
 /// scaled Gaussian w_k N(x; m_k, v_post) restricted to the cell; the posterior is the mixture
 /// of these truncated Gaussians, weighted in the log domain.
 
+#include <array>
+
 #include "modjscc/core/encoder.hpp"
 
 namespace modjscc::quadrature {
 
-/// Everything the decoder knows besides (b, y). Validated by PosteriorModel.
+/// Everything the decoder knows besides (b, y).
 struct DecoderSetting {
   double prior_mean = 0.0;      ///< mu: the receiver's prediction of X
   double prior_variance = 1.0;  ///< v > 0
@@ -20,6 +22,10 @@ struct DecoderSetting {
   double p_enc = 1.0;           ///< encoder normalization power P_enc > 0
   double snr = 1.0;             ///< channel SNR > 0 (linear)
 };
+
+/// Throws invalid_parameter for a non-finite mean or a non-positive (or non-finite) variance,
+/// P_Z, P_enc or SNR.
+void validate(const DecoderSetting& setting);
 
 /// Posterior summary at one (b, y).
 struct PosteriorMoments {
@@ -29,26 +35,46 @@ struct PosteriorMoments {
   int cells;            ///< cells summed (all others provably below e^-50 of the total)
 };
 
-/// The exact MMSE decoder for one encoder and decoder setting.
+/// The exact MMSE decoder of one encoder, for any decoder setting: what a per-sample decoder
+/// holds. Construction caches the digital offsets of the central cells (the centroids cost a
+/// normal tail each); a call allocates nothing.
+class ModuloPosterior {
+ public:
+  explicit ModuloPosterior(const ModuloEncoder& encoder);
+
+  /// Mean, variance and evidence at (b, y). Throws invalid_parameter for an invalid setting or
+  /// non-finite b, y; outside_supported_range when the posterior spans more than 200000 cells.
+  PosteriorMoments moments(const DecoderSetting& setting, double b, double y) const;
+
+  const ModuloEncoder& encoder() const noexcept { return encoder_; }
+
+ private:
+  static constexpr long cached_cells = 64;  // offsets of cells -64..64 are tabulated
+  double offset(long k) const {
+    return k >= -cached_cells && k <= cached_cells ? offsets_[k + cached_cells]
+                                                   : encoder_.offset(k);
+  }
+  ModuloEncoder encoder_;
+  std::array<double, 2 * cached_cells + 1> offsets_;
+};
+
+/// The exact MMSE decoder for one encoder and one fixed decoder setting.
 class PosteriorModel {
  public:
-  /// Throws invalid_parameter for a non-finite mean or non-positive variance, P_Z, P_enc or SNR.
+  /// Throws invalid_parameter for an invalid setting (see validate()).
   PosteriorModel(const ModuloEncoder& encoder, const DecoderSetting& setting);
 
   /// Mean, variance and evidence at (b, y); b, y finite (else invalid_parameter).
-  PosteriorMoments moments(double b, double y) const;
+  PosteriorMoments moments(double b, double y) const { return posterior_.moments(setting_, b, y); }
   /// E[X | B = b, Y = y].
   double mean(double b, double y) const { return moments(b, y).mean; }
 
-  const ModuloEncoder& encoder() const noexcept { return encoder_; }
+  const ModuloEncoder& encoder() const noexcept { return posterior_.encoder(); }
   const DecoderSetting& setting() const noexcept { return setting_; }
 
  private:
-  ModuloEncoder encoder_;
+  ModuloPosterior posterior_;
   DecoderSetting setting_;
-  double scale_;           // sqrt(P_enc)
-  double gain_;            // beta / sqrt(P_enc): slope of the encoder in x
-  double noise_variance_;  // 1/SNR
 };
 
 }  // namespace modjscc::quadrature
