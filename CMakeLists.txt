@@ -26,10 +26,11 @@ include(cmake/ModjsccTarget.cmake)
 add_subdirectory(core)
 add_subdirectory(quadrature)
 add_subdirectory(optimize)
+add_subdirectory(simulate)
 
 add_library(modjscc INTERFACE)
 add_library(modjscc::modjscc ALIAS modjscc)
-target_link_libraries(modjscc INTERFACE modjscc::core modjscc::quadrature modjscc::optimize)
+target_link_libraries(modjscc INTERFACE modjscc::core modjscc::quadrature modjscc::optimize modjscc::simulate)
 
 if(MODJSCC_BUILD_TOOLS)
   add_subdirectory(tools)

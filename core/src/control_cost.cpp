@@ -32,6 +32,11 @@ double SiModel::si_noise_ratio(double prediction_variance) const {
                       : parameter_ / prediction_variance;
 }
 
+double SiModel::noise_power(double prediction_variance) const {
+  return fixed_ratio_ ? si_noise_ratio_from_correlation(parameter_) * prediction_variance
+                      : parameter_;
+}
+
 std::string SiModel::describe() const {
   return fixed_ratio_ ? "SI correlation rho_c = " + format_number(parameter_)
                       : "SI noise sigma_Z^2 = " + format_number(parameter_);

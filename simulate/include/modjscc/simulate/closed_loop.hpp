@@ -1,0 +1,90 @@
+#pragma once
+/// \file
+/// Closed-loop Monte Carlo of Schemes 1-5 (SPEC §3, paper Secs. IV-VI): R independent runs of
+/// T steps of plant, SI, sensor, channel and controller, averaged into the running cost
+/// Jbar_t with its standard error, next to the deterministic prediction where one exists.
+///
+/// Each run draws from its own streams (random_streams.hpp) and runs are summed in run order,
+/// so the output is byte-identical for any number of OpenMP threads.
+
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "modjscc/core/control_cost.hpp"
+#include "modjscc/core/encoder.hpp"
+
+namespace modjscc::simulate {
+
+/// The scheme the sensor and controller run.
+enum class Scheme {
+  two_sided,  ///< Scheme 1: the sensor sees the SI too (the benchmark)
+  linear,     ///< Scheme 2: linear, SI at the controller only
+  modulo,     ///< Scheme 3: modulo, perfect feedback of the controller's estimate
+  uncertain,  ///< Scheme 4: a sensor without q, r, U_{t-1} or the controller's estimate
+  tracking,   ///< Scheme 5: integral action tracking a reference R_t unknown to the sensor
+};
+/// What the sensor of Schemes 4-5 sends: the modulo code, its linear counterpart
+/// (Delta -> infinity), or (Scheme 5 only, the benchmark of Fig. 5) the two-sided innovation.
+enum class SensorCode { modulo, linear, two_sided };
+/// How the sensor of Schemes 4-5 picks the L_t (and R_t) of its power recursion.
+enum class Scaling {
+  worst_case,  ///< L_t = L_min (and R_t = R_max): the largest transmit power
+  randomized,  ///< uniform draws on the ranges, from a stream sensor and controller share
+};
+/// Scheme 3's update of P_{t|t}.
+enum class MseUpdate {
+  sdr,               ///< P_{t|t-1} / SDR of the modulo code (the scheme as the paper states it)
+  linear_minus_1db,  ///< the linear scheme's P_{t|t} lowered by 1 dB (the authors' code)
+};
+/// The prior of the Scheme 4-5 decoder.
+enum class DecoderPrior {
+  prediction,   ///< N(Xhat_{t|t-1}, P_{t|t-1}) (the scheme as the paper states it)
+  state_power,  ///< N(0, P_{X_t}), ignoring the controller's prediction (the authors' code)
+};
+
+std::string to_string(Scheme scheme);
+Scheme parse_scheme(const std::string& text);  ///< throws std::invalid_argument naming "scheme"
+
+/// A closed interval [low, high] of factors.
+struct FactorRange {
+  double low, high;
+};
+
+/// What to simulate beyond the plant, cost and SI model.
+struct SimulationOptions {
+  Scheme scheme = Scheme::modulo;
+  SensorCode code = SensorCode::modulo;    ///< Schemes 4-5
+  std::optional<ModuloEncoder> encoder;    ///< required for Scheme 3 and the modulo code
+  Scaling scaling = Scaling::worst_case;   ///< Schemes 4-5
+  FactorRange gain_range{1.0 / 3, 3.0};    ///< L_t in [low L_t, high L_t] (Schemes 4-5)
+  double reference = 10;                   ///< R_t (Scheme 5)
+  FactorRange reference_range{1.0 / 3, 3.0};  ///< R_t in [low R_t, high R_t] (Scheme 5)
+  MseUpdate mse_update = MseUpdate::sdr;            ///< Scheme 3
+  DecoderPrior decoder_prior = DecoderPrior::prediction;  ///< Schemes 4-5
+  int runs = 1024;     ///< R in [2, 2^24]
+  int horizon = 100;   ///< T in [1, 100000]
+  std::uint64_t seed = 1;
+  /// Called on the calling thread after each block of runs with (runs done, runs).
+  std::function<void(long, long)> progress;
+};
+
+/// Jbar_t for t = 1..T over the runs: the running average of the stage costs q X_t^2 + r U_t^2
+/// (Scheme 5: the state part q (X_t - R_t)^2, as the paper's Fig. 5 plots), the terminal cost
+/// q X_{T+1}^2 (Scheme 5: q (X_{T+1} - R)^2) added at t = T.
+struct SimulationResult {
+  std::vector<double> cost_mean;       ///< mean of Jbar_t over the runs
+  std::vector<double> cost_stderr;     ///< its standard error (sample deviation / sqrt(R))
+  std::vector<double> predicted_cost;  ///< the deterministic Jbar_t; empty where there is none
+  double channel_power = 0;            ///< mean E[A_t^2] over runs and steps
+  std::string prediction;              ///< what predicted_cost is, or why there is none
+};
+
+/// Runs the simulation in parallel over runs (OpenMP). Throws invalid_parameter for bad options
+/// (ranges inverted or not positive, runs or horizon out of range, a missing encoder).
+SimulationResult simulate_closed_loop(const ControlSetup& setup, const SiModel& si,
+                                      const SimulationOptions& options);
+
+}  // namespace modjscc::simulate

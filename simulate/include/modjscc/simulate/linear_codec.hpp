@@ -1,0 +1,33 @@
+#pragma once
+/// \file
+/// The linear code per sample: Scheme 2 (the sensor sends the controller's prediction error) and
+/// the linear counterparts of Schemes 4-5 (it sends the state itself), both A = x/sqrt(P_enc).
+/// With x ~ N(mu, v), Y = x + Z and B = A + N all jointly Gaussian, the MMSE decoder is linear.
+
+namespace modjscc::simulate {
+
+/// The sensor of the linear code.
+class LinearSensor {
+ public:
+  /// A = x / sqrt(P_enc); throws invalid_parameter unless P_enc > 0.
+  double encode(double x, double p_enc) const;
+};
+
+/// The controller of the linear code for channel SNR `snr` (linear).
+class LinearController {
+ public:
+  /// Throws invalid_parameter unless snr > 0.
+  explicit LinearController(double snr);
+  /// E[X | B = b, Y = y] for prior N(mu, v), SI noise P_Z and encoder normalization P_enc:
+  /// P_post (mu/v + y/P_Z + b SNR/sqrt(P_enc)).
+  double decode(double b, double y, double prior_mean, double prior_variance, double pz,
+                double p_enc) const;
+  /// Its MSE P_post = 1/(1/v + 1/P_Z + SNR/P_enc) (Scheme 2: v = P_enc, SPEC §2's SDR).
+  double filtered_variance(double prior_variance, double pz, double p_enc) const;
+  double snr() const noexcept { return snr_; }
+
+ private:
+  double snr_;
+};
+
+}  // namespace modjscc::simulate

@@ -1,0 +1,16 @@
+#include "modjscc/simulate/modulo_codec.hpp"
+
+#include <cmath>
+
+#include "modjscc/core/invalid_parameter.hpp"
+
+namespace modjscc::simulate {
+
+double ModuloSensor::encode(double x, double p_enc) const {
+  return encoder_(x / std::sqrt(require_positive("p_enc", p_enc)));
+}
+
+ModuloController::ModuloController(const ModuloEncoder& encoder, double snr)
+    : posterior_(encoder), snr_(require_positive("snr", snr)) {}
+
+}  // namespace modjscc::simulate
