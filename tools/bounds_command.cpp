@@ -7,12 +7,12 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "coefficient_flags.hpp"
 #include "control_flags.hpp"
 #include "modjscc/core/control_cost.hpp"
 #include "modjscc/core/riccati.hpp"
 #include "modjscc/core/setting.hpp"
 #include "modjscc/optimize/steady_state.hpp"
-#include "modjscc/quadrature/power.hpp"
 #include "setting_flags.hpp"
 
 namespace modjscc::cli {
@@ -20,8 +20,8 @@ namespace {
 
 struct BoundsFlags {
   ControlFlags control;
-  double alpha = NAN, beta = NAN, delta = NAN;
-  bool normalize = false, json = false;
+  CoefficientFlags coefficients;
+  bool json = false;
 };
 
 struct Bounds {
@@ -36,32 +36,21 @@ struct Bounds {
 Bounds compute(const BoundsFlags& flags) {
   const ControlSetup setup = flags.control.setup();
   const SiModel si = flags.control.si();
+  const Representative representative = parse_representative(flags.control.representative);
+  const std::optional<ModuloEncoder> encoder = given_encoder(flags.coefficients, representative);
   try {
-    const int count = !std::isnan(flags.alpha) + !std::isnan(flags.beta) + !std::isnan(flags.delta);
-    const bool given = count > 0;
-    if (given && count < 3)
-      throw std::invalid_argument("--alpha, --beta and --delta go together (or none of them)");
     Bounds b{setup,
              si,
              steady_state_riccati(setup.lambda(), setup.q(), setup.r()),
              two_sided_steady_state(setup, si),
              linear_steady_state(setup, si),
              {},
-             !given};
-    if (given) {
-      ModuloEncoder encoder(flags.alpha, flags.beta, flags.delta,
-                            parse_representative(flags.control.representative));
-      const double power = quadrature::encoder_power(encoder);
-      if (flags.normalize)
-        encoder = quadrature::scaled_to_unit_power(encoder);
-      else if (power > 1 + 1e-12)
-        throw std::invalid_argument(
-            "the given coefficients have E[A^2] = " + format_number(power) +
-            " > 1: not admissible (--normalize rescales them to E[A^2] = 1)");
-      b.modulo = optimize::modulo_steady_state(setup, si, encoder);
+             !encoder};
+    if (encoder) {
+      b.modulo = optimize::modulo_steady_state(setup, si, *encoder);
     } else {
       optimize::EncoderSearchOptions options;
-      options.representative = parse_representative(flags.control.representative);
+      options.representative = representative;
       b.modulo = optimize::optimal_modulo_steady_state(setup, si, options);
     }
     return b;
@@ -151,12 +140,7 @@ void add_bounds_command(CLI::App& app) {
       "(impossibility) and Theorem 1 (achievable, coefficients optimized jointly with rho_inf "
       "unless given). Defaults: the paper's Fig. 3 setup");
   add_control_options(*command, flags->control);
-  command->add_option("--alpha", flags->alpha,
-                      "given modulo coefficient alpha (with --beta, --delta)");
-  command->add_option("--beta", flags->beta, "given modulo coefficient beta");
-  command->add_option("--delta", flags->delta, "given cell width Delta");
-  command->add_flag("--normalize", flags->normalize,
-                    "rescale the given (alpha, beta) to unit power E[A^2] = 1");
+  add_coefficient_options(*command, flags->coefficients);
   command->add_flag("--json", flags->json, "print one JSON object instead of the summary");
   command->callback([flags] { run_bounds(*flags); });
 }

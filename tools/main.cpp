@@ -4,11 +4,14 @@
 #include <iostream>
 
 #include "bounds_command.hpp"
+#include "control_figures.hpp"
 #include "example_command.hpp"
 #include "horizon_command.hpp"
 #include "optimize_command.hpp"
 #include "plot_command.hpp"
+#include "provenance.hpp"
 #include "sdr_command.hpp"
+#include "simulate_command.hpp"
 #include "table_command.hpp"
 #include "version.hpp"
 
@@ -24,7 +27,10 @@ int main(int argc, char** argv) {
   modjscc::cli::add_optimize_command(app);
   modjscc::cli::add_table_command(app);
   modjscc::cli::add_plot_commands(app);
+  modjscc::cli::add_simulate_command(app);
+  modjscc::cli::add_control_figure_commands(*app.get_subcommand("reproduce"));
   modjscc::cli::add_example_command(app);
+  modjscc::cli::record_command_line(argc, argv);
   try {
     app.parse(argc, argv);
     if (app.get_subcommands().empty()) modjscc::cli::run_default_bounds();

@@ -21,6 +21,11 @@ void Progress::step() {
   if (enabled_) draw();
 }
 
+void Progress::advance_to(std::size_t done) {
+  done_ = done;
+  if (enabled_) draw();
+}
+
 void Progress::finish() {
   if (enabled_) std::fputc('\n', stderr);
 }

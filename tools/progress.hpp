@@ -13,6 +13,8 @@ class Progress {
   Progress(std::size_t total, std::size_t done, bool quiet);
   /// One more step finished (call from one thread at a time).
   void step();
+  /// `done` steps finished in all.
+  void advance_to(std::size_t done);
   /// Ends the bar's line.
   void finish();
 

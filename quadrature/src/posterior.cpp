@@ -78,21 +78,29 @@ PosteriorMoments ModuloPosterior::moments(const DecoderSetting& setting, double 
   MixtureSum sum;
   sum.pivot = mu_y;
   int cells = 0;
-  auto add_cell = [&](long k) {
-    const double lower = scale * encoder_.cell_lower(k), upper = scale * encoder_.cell_upper(k);
-    const double residual = b - offset(k) - gain * mu_y;
+  auto add_interval = [&](double lower, double upper, double cell_offset) {
+    const double residual = b - cell_offset - gain * mu_y;
     const double m = mu_y + innovation_gain * residual;
     const auto t = normal::truncated_moments((lower - m) / sd_post, (upper - m) / sd_post);
     sum.add(-0.5 * residual * residual / predictive_variance + t.log_mass, m + sd_post * t.mean,
             v_post * t.variance);
     ++cells;
   };
+  auto add_cell = [&](long k) {
+    add_interval(scale * encoder_.cell_lower(k), scale * encoder_.cell_upper(k), offset(k));
+  };
   // Walk outwards from the cell holding mu_y; stop in each direction once a cell's prior mass
   // falls e^-50 below the best cell found (further cells have still less). The prior mass of a
   // cell whose near end lies d > 0 standard deviations away is below Q(d) <= exp(-d^2/2)/2.
   const long centre = encoder_.cell_index(mu_y / scale);
-  add_cell(centre);
+  // alpha = beta: every offset is zero, the encoder is linear and the mixture one Gaussian.
+  const bool linear = encoder_.alpha() == encoder_.beta();
+  if (linear)
+    add_interval(-normal::infinity, normal::infinity, 0.0);
+  else
+    add_cell(centre);
   for (int direction : {+1, -1}) {
+    if (linear) break;
     for (long k = centre + direction;; k += direction) {
       if (cells > max_cells)
         throw outside_supported_range("posterior needs more than " + std::to_string(max_cells) +

@@ -22,8 +22,9 @@ namespace {
 
 constexpr int max_runs = 1 << 24;
 constexpr int max_horizon = 100000;
-// Runs are simulated in blocks whose Jbar_t rows fit in about 128 MB.
+// Runs are simulated in blocks of at most 4096 runs whose Jbar_t rows fit in about 128 MB.
 constexpr long block_values = 1L << 24;
+constexpr long max_block_runs = 4096;
 const double one_db = std::pow(10.0, 0.1);
 
 void validate(const SimulationOptions& options) {
@@ -191,13 +192,24 @@ class LoopModel {
     return 0;
   }
 
-  // The controller's estimate Xhat_{t|t} from (x, y, noise) at prediction (mean, P).
-  // Returns the estimate; `channel_input` receives A_t.
-  double estimate(double x, double y, double channel_noise, double prediction, double predicted,
-                  double pz, double state_power, double& channel_input) const {
+  // Schemes 4-5 with the modulo code: the controller's P_{t|t} is the exact posterior variance
+  // of its decoder. The paper's P_{t|t-1}/SDR would ignore that the sensor normalizes by
+  // P_{X_t} >= P_{t|t-1}, and an overconfident prior makes the loop diverge where P_{X_t} >> P
+  // (Fig. 5, with its reference). The shared recursion behind P_{X_t} keeps the paper's form.
+  bool filters_with_posterior_variance() const {
+    return code_ == SensorCode::modulo && !sends_innovation(options_.scheme);
+  }
+
+  // The controller's estimate Xhat_{t|t} from (x, y, noise) at prediction (mean, P), and for
+  // the modulo code its posterior variance. `channel_input` receives A_t.
+  struct Estimate {
+    double mean, variance = 0;
+  };
+  Estimate estimate(double x, double y, double channel_noise, double prediction, double predicted,
+                    double pz, double state_power, double& channel_input) const {
     if (code_ == SensorCode::two_sided) {
       channel_input = TwoSidedSensor().encode(x, y, prediction, predicted, pz);
-      return two_sided_.decode(channel_input + channel_noise, y, prediction, predicted, pz);
+      return {two_sided_.decode(channel_input + channel_noise, y, prediction, predicted, pz)};
     }
     // Schemes 2-3 send the prediction error at P_{t|t-1}; Schemes 4-5 the state at P_{X_t}.
     const bool innovation = sends_innovation(options_.scheme);
@@ -209,17 +221,17 @@ class LoopModel {
       prior_mean = 0.0;
       prior_variance = state_power;
     }
-    double decoded;
     if (code_ == SensorCode::linear) {
       channel_input = LinearSensor().encode(source, p_enc);
-      decoded = linear_.decode(channel_input + channel_noise, side_information, prior_mean,
-                               prior_variance, pz, p_enc);
-    } else {
-      channel_input = modulo_sensor_->encode(source, p_enc);
-      decoded = modulo_controller_->decode(channel_input + channel_noise, side_information,
-                                           prior_mean, prior_variance, pz, p_enc);
+      const double decoded = linear_.decode(channel_input + channel_noise, side_information,
+                                            prior_mean, prior_variance, pz, p_enc);
+      return {innovation ? prediction + decoded : decoded};
     }
-    return innovation ? prediction + decoded : decoded;
+    channel_input = modulo_sensor_->encode(source, p_enc);
+    const quadrature::PosteriorMoments posterior =
+        modulo_controller_->moments(channel_input + channel_noise, side_information, prior_mean,
+                                    prior_variance, pz, p_enc);
+    return {innovation ? prediction + posterior.mean : posterior.mean, posterior.variance};
   }
 
  private:
@@ -296,7 +308,10 @@ double simulate_run(const LoopModel& model, std::uint64_t run, double* costs) {
 
   double x = sigma_w * plant.normal(), eta = 0;  // X_1 = W_0, eta_1 = 0
   double prediction = 0, eta_estimate = 0;       // Xhat_{1|0}, etahat_1
+  // What sensor and controller both compute (behind P_{X_t}), and the controller's own
+  // P_{t|t-1}; the two differ only where the controller filters with its posterior variance.
   Variances v{setup.sigma_w2(), 0, SensorPowerModel(setup.sigma_w2())};
+  double predicted = setup.sigma_w2();
   double total = 0, power = 0;
   auto stage = [&](double state, double control) {
     const double error = state - reference;
@@ -304,15 +319,19 @@ double simulate_run(const LoopModel& model, std::uint64_t run, double* costs) {
                     : setup.q() * state * state + setup.r() * control * control;
   };
   for (int t = 0; t < o.horizon; ++t) {
-    const double pz = model.noise_power(v.predicted);
+    const double pz = model.noise_power(predicted);
     const double y = x + std::sqrt(pz) * side.normal();
     double channel_input = 0;
-    const double estimate = model.estimate(x, y, noise_sd * channel.normal(), prediction,
-                                           v.predicted, pz, v.power.state_power(), channel_input);
+    const LoopModel::Estimate decoded =
+        model.estimate(x, y, noise_sd * channel.normal(), prediction, predicted, pz,
+                       v.power.state_power(), channel_input);
+    const double estimate = decoded.mean;
     power += channel_input * channel_input;
-    const double filtered =
-        model.filtered_variance(v.predicted, pz, v.power.state_power(),
+    const double shared_filtered =
+        model.filtered_variance(v.predicted, model.noise_power(v.predicted), v.power.state_power(),
                                 [&](double P) { return model.cached_modulo_sdr(P); });
+    const double filtered =
+        model.filters_with_posterior_variance() ? decoded.variance : shared_filtered;
     const double control = -model.gain(t).dot(Eigen::Vector2d(estimate, eta_estimate));
     total += stage(x, control);
     costs[t] = total / (t + 1);
@@ -330,7 +349,8 @@ double simulate_run(const LoopModel& model, std::uint64_t run, double* costs) {
         assumed.reference =
             scaling.uniform(o.reference_range.low, o.reference_range.high) * o.reference;
     }
-    advance(model, v, filtered, assumed);
+    advance(model, v, shared_filtered, assumed);
+    predicted = lambda * lambda * filtered + setup.sigma_w2();
   }
   costs[o.horizon - 1] += stage(x, 0.0) / o.horizon;
   return power / o.horizon;
@@ -400,7 +420,7 @@ SimulationResult simulate_closed_loop(const ControlSetup& setup, const SiModel& 
   // Welford's running mean and sum of squared deviations over runs, in run order.
   std::vector<double> mean(horizon, 0.0), squares(horizon, 0.0);
   double power_total = 0;
-  const long block = std::max(1L, std::min<long>(runs, block_values / horizon));
+  const long block = std::clamp<long>(block_values / horizon, 1, std::min<long>(runs, max_block_runs));
   std::vector<double> rows(static_cast<std::size_t>(block * horizon));
   std::vector<double> powers(static_cast<std::size_t>(block));
   std::vector<std::exception_ptr> errors(static_cast<std::size_t>(block));
