@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <fstream>
 #include <iterator>
+#include <sstream>
 #include <string>
 
 namespace modjscc::test {
@@ -47,6 +48,25 @@ inline void expect_usage_error(const std::string& arguments, const std::string& 
   EXPECT_EQ(r.status, 2) << arguments;
   EXPECT_EQ(lines(r.err), 1) << arguments << "\n" << r.err;
   EXPECT_NE(r.err.find(expected), std::string::npos) << arguments << "\n" << r.err;
+}
+
+/// The whole file at `path` (empty when it is missing).
+inline std::string read_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  return buffer.str();
+}
+
+/// The keys of a one-line JSON object, in order, each followed by a comma.
+inline std::string json_keys(const std::string& json) {
+  std::string keys;
+  for (std::size_t at = json.find('"'); at != std::string::npos;) {
+    const std::size_t end = json.find('"', at + 1);
+    if (json[end + 1] == ':') keys += json.substr(at + 1, end - at - 1) + ",";
+    at = json.find('"', end + 1);
+  }
+  return keys;
 }
 
 }  // namespace modjscc::test

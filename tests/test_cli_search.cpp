@@ -13,25 +13,10 @@ namespace {
 
 using modjscc::test::CliRun;
 using modjscc::test::expect_usage_error;
+using modjscc::test::json_keys;
+using modjscc::test::read_file;
 using modjscc::test::lines;
 using modjscc::test::run_cli;
-
-std::string read_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  return buffer.str();
-}
-
-std::string json_keys(const std::string& json) {
-  std::string keys;
-  for (std::size_t at = json.find('"'); at != std::string::npos;) {
-    const std::size_t end = json.find('"', at + 1);
-    if (json[end + 1] == ':') keys += json.substr(at + 1, end - at - 1) + ",";
-    at = json.find('"', end + 1);
-  }
-  return keys;
-}
 
 TEST(CliOptimize, JsonHasExactlyTheDocumentedKeys) {
   const CliRun r = run_cli("optimize --snr-db 10 --px 1 --pz 0.111111 --json");

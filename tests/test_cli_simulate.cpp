@@ -1,0 +1,156 @@
+// `modjscc simulate` and `modjscc reproduce fig3|fig4|fig5`, run as a user would: output shapes,
+// the same bytes for any thread count, the published levels, and bad input.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "cli_runner.hpp"
+
+namespace {
+
+using modjscc::test::CliRun;
+using modjscc::test::expect_usage_error;
+using modjscc::test::json_keys;
+using modjscc::test::lines;
+using modjscc::test::read_file;
+using modjscc::test::run_cli;
+
+// The number after `"key":` in a one-line JSON object.
+double json_number(const std::string& json, const std::string& key) {
+  const std::size_t at = json.find("\"" + key + "\":");
+  if (at == std::string::npos) return NAN;
+  return std::stod(json.substr(at + key.size() + 3));
+}
+
+// The comma-separated fields of the line of `csv` that starts with `prefix`.
+std::vector<std::string> row_starting(const std::string& csv, const std::string& prefix) {
+  std::istringstream in(csv);
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind(prefix, 0) != 0) continue;
+    std::vector<std::string> fields;
+    std::istringstream row(line);
+    for (std::string field; std::getline(row, field, ',');) fields.push_back(field);
+    return fields;
+  }
+  return {};
+}
+
+TEST(CliSimulate, CsvHasProvenanceHeaderAndOneRowPerStep) {
+  const CliRun r = run_cli("simulate --scheme linear --runs 64 --horizon 20 --quiet");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.out.rfind("# modjscc ", 0), 0u);
+  EXPECT_NE(r.out.find("modjscc simulate --scheme linear --runs 64"), std::string::npos)
+      << "the provenance line carries the command";
+  EXPECT_NE(r.out.find("\nt,cost_mean,cost_stderr,predicted_cost\n1,"), std::string::npos) << r.out;
+  EXPECT_EQ(lines(r.out), 2 + 1 + 20);
+  const auto last = row_starting(r.out, "20,");
+  ASSERT_EQ(last.size(), 4u);
+  EXPECT_FALSE(last[3].empty()) << "Scheme 2 has an exact prediction";
+}
+
+TEST(CliSimulate, JsonHasTheDocumentedKeysAndMatchesThePrediction) {
+  const CliRun r = run_cli("simulate --scheme two-sided --runs 4096 --horizon 100 --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(json_keys(r.out),
+            "scheme,runs,horizon,cost_mean,cost_stderr,predicted_cost,prediction,channel_power,"
+            "seed,");
+  const double mean = json_number(r.out, "cost_mean"), stderr_ = json_number(r.out, "cost_stderr");
+  EXPECT_LT(std::abs(mean - json_number(r.out, "predicted_cost")), 4 * stderr_) << r.out;
+  const CliRun tracking = run_cli("simulate --scheme tracking --runs 64 --horizon 20 --json");
+  ASSERT_EQ(tracking.status, 0) << tracking.err;
+  EXPECT_NE(tracking.out.find("\"predicted_cost\":null"), std::string::npos) << tracking.out;
+  EXPECT_NE(tracking.out.find("\"alpha\":"), std::string::npos) << "optimized coefficients shown";
+}
+
+TEST(CliSimulate, SameBytesForAnyThreadCount) {
+  const std::string args =
+      "simulate --scheme modulo --alpha 0.75 --beta -1.18 --delta 3.2 --representative centroid "
+      "--normalize --runs 300 --horizon 30 --seed 7 --quiet";
+  const CliRun one = run_cli(args, "OMP_NUM_THREADS=1");
+  const CliRun two = run_cli(args, "OMP_NUM_THREADS=2");
+  ASSERT_EQ(one.status, 0) << one.err;
+  EXPECT_EQ(one.out, two.out);
+  const CliRun other = run_cli(
+      "simulate --scheme modulo --alpha 0.75 --beta -1.18 --delta 3.2 --representative centroid "
+      "--normalize --runs 300 --horizon 30 --seed 8 --quiet");
+  EXPECT_NE(one.out, other.out) << "the seed drives every stream";
+}
+
+TEST(CliSimulate, WritesTheFileAtomically) {
+  const std::string path = testing::TempDir() + "modjscc_simulate.csv";
+  ASSERT_EQ(run_cli("simulate --scheme uncertain --encoder linear --scaling random --runs 16 "
+                    "--horizon 5 --quiet --out " + path)
+                .status,
+            0);
+  const std::string text = read_file(path);
+  EXPECT_EQ(lines(text), 2 + 1 + 5);
+  EXPECT_NE(text.find("randomized scaling"), std::string::npos) << text;
+}
+
+TEST(CliSimulate, BadInputIsOneLineAndExitsTwo) {
+  expect_usage_error("simulate --scheme bogus", "--scheme");
+  expect_usage_error("simulate --runs 10", "--scheme is required");
+  expect_usage_error("simulate --scheme linear --runs 0", "--runs = 0");
+  expect_usage_error("simulate --scheme linear --runs 1", "--runs = 1");
+  expect_usage_error("simulate --scheme linear --horizon 0", "--horizon = 0");
+  expect_usage_error("simulate --scheme uncertain --l-range 3,1", "--l-range = '3,1'");
+  expect_usage_error("simulate --scheme tracking --r-range 0,3", "--r-range = '0,3'");
+  expect_usage_error("simulate --scheme uncertain --l-range nan,3", "--l-range = 'nan,3'");
+  expect_usage_error("simulate --scheme uncertain --l-range 1", "--l-range = '1'");
+  expect_usage_error("simulate --scheme linear --lambda nan", "--lambda = nan");
+  expect_usage_error("simulate --scheme linear --snr-db nan", "--snr-db = nan");
+  expect_usage_error("simulate --scheme tracking --reference inf", "--reference = inf");
+  expect_usage_error("simulate --scheme modulo --alpha 1", "go together");
+  expect_usage_error("simulate --scheme linear --alpha 1 --beta 1 --delta 3",
+                     "does not use");
+  expect_usage_error("simulate --scheme modulo --alpha 2 --beta 2 --delta 3",
+                     "not admissible");
+  expect_usage_error("simulate --scheme linear --encoder two-sided",
+                     "--encoder two-sided is the tracking benchmark");
+}
+
+TEST(CliReproduce, Fig3ShowsModuloBetweenTheBenchmarkAndLinearAtThePublishedLevels) {
+  const std::string folder = testing::TempDir() + "modjscc_fig3";
+  const CliRun r = run_cli("reproduce fig3 --quiet --out " + folder);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string csv = read_file(folder + "/fig3.csv");
+  EXPECT_EQ(csv.rfind("# modjscc ", 0), 0u);
+  EXPECT_NE(csv.find("# note: the published modulo curve's Kalman recursion"), std::string::npos);
+  EXPECT_FALSE(read_file(folder + "/fig3.png").empty());
+  EXPECT_FALSE(read_file(folder + "/fig3_sensor_noise.csv").empty());
+  // t = T row: two_sided_mean, _stderr, _predicted, linear (3), published (3), caption (3), ...
+  const auto last = row_starting(csv, "200,");
+  ASSERT_GE(last.size(), 10u) << csv;
+  const double two_sided = std::stod(last[1]), two_sided_se = std::stod(last[2]);
+  const double linear = std::stod(last[4]), linear_se = std::stod(last[5]);
+  const double published = std::stod(last[7]), caption = std::stod(last[10]);
+  // The paper's Fig. 3 levels (SPEC §2, SI model b): 9.968 and 14.446, within Monte Carlo
+  // error plus the finite-horizon transient (under 0.02 at T = 200).
+  EXPECT_LT(std::abs(two_sided - 9.968), 3 * two_sided_se + 0.02) << csv;
+  EXPECT_LT(std::abs(linear - 14.446), 3 * linear_se + 0.02) << csv;
+  for (double modulo : {published, caption}) {
+    EXPECT_LT(two_sided, modulo);
+    EXPECT_LT(modulo, linear);
+  }
+}
+
+TEST(CliReproduce, Fig4AndFig5WriteTheirCurvesAndSayWhereTheyDiffer) {
+  const std::string folder = testing::TempDir() + "modjscc_fig45";
+  for (const std::string figure : {"fig4", "fig5"}) {
+    const CliRun r = run_cli("reproduce " + figure + " --quiet --runs 64 --horizon 40 --out " +
+                             folder);
+    ASSERT_EQ(r.status, 0) << r.err;
+    const std::string csv = read_file(folder + "/" + figure + ".csv");
+    EXPECT_NE(csv.find("# note: the authors' decoder ignored the controller's prediction"),
+              std::string::npos)
+        << csv;
+    EXPECT_NE(csv.find("\nt,two_sided_mean,two_sided_stderr,"), std::string::npos) << csv;
+    EXPECT_EQ(row_starting(csv, "40,").size(), row_starting(csv, "1,").size());
+    EXPECT_FALSE(read_file(folder + "/" + figure + "_sensor_noise.png").empty());
+  }
+}
+
+}  // namespace
