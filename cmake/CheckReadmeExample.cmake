@@ -1,0 +1,16 @@
+# cmake -DREADME=... -DEXAMPLE=... -P CheckReadmeExample.cmake
+# Fails unless README contains EXAMPLE verbatim, indented by four spaces as a code block.
+file(READ "${README}" readme)
+file(STRINGS "${EXAMPLE}" example_lines)
+set(indented "")
+foreach(line IN LISTS example_lines)
+  if(line STREQUAL "")
+    string(APPEND indented "\n")
+  else()
+    string(APPEND indented "    ${line}\n")
+  endif()
+endforeach()
+string(FIND "${readme}" "${indented}" at)
+if(at EQUAL -1)
+  message(FATAL_ERROR "${README} does not show ${EXAMPLE} verbatim (indented by four spaces)")
+endif()

@@ -1,0 +1,14 @@
+# Programs written the way a downstream user would, built and run by the test suite.
+add_executable(closed_loop_example closed_loop.cpp)
+target_link_libraries(closed_loop_example PRIVATE modjscc::modjscc)
+if(MODJSCC_BUILD_TESTS)
+  add_test(NAME example_closed_loop COMMAND closed_loop_example)
+  set_tests_properties(example_closed_loop PROPERTIES LABELS fast
+    PASS_REGULAR_EXPRESSION "average cost [0-9.]+ over 200000 steps; Theorem 1 predicts 10\\.7")
+  # The README shows this file verbatim.
+  add_test(NAME example_closed_loop_in_readme
+    COMMAND ${CMAKE_COMMAND} -DREADME=${PROJECT_SOURCE_DIR}/README.md
+            -DEXAMPLE=${CMAKE_CURRENT_SOURCE_DIR}/closed_loop.cpp
+            -P ${PROJECT_SOURCE_DIR}/cmake/CheckReadmeExample.cmake)
+  set_tests_properties(example_closed_loop_in_readme PROPERTIES LABELS fast)
+endif()
