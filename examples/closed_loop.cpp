@@ -17,8 +17,8 @@ int main() {
   // power.
   const double lambda = 2, sigma_w2 = 1, snr = from_db(6), q = 5, r = 1, sigma_z2 = 0.125;
   const ControlSetup plant(lambda, sigma_w2, snr, q, r);
-  const ModuloEncoder f = quadrature::scaled_to_unit_power(
-      ModuloEncoder(0.75, -1.18, 3.2, Representative::centroid));
+  const ModuloEncoder f =
+      quadrature::scaled_to_unit_power(ModuloEncoder(0.75, -1.18, 3.2, Representative::centroid));
   const simulate::ModuloSensor sensor(f);
   const simulate::ModuloController controller(f, snr);
 
@@ -34,8 +34,8 @@ int main() {
   const int steps = 200000;
   for (int t = 0; t < steps; ++t) {
     const double y = x + std::sqrt(sigma_z2) * normal(random);  // SI at the controller
-    const double a = sensor.encode(x - prediction, P);           // channel input, E[A^2] = 1
-    const double b = a + normal(random) / std::sqrt(snr);        // AWGN channel
+    const double a = sensor.encode(x - prediction, P);          // channel input, E[A^2] = 1
+    const double b = a + normal(random) / std::sqrt(snr);       // AWGN channel
     const double estimate =
         prediction + controller.decode(b, y - prediction, /*prior mean*/ 0.0, /*prior var*/ P,
                                        /*P_Z*/ sigma_z2, /*P_enc*/ P);

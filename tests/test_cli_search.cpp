@@ -14,8 +14,8 @@ namespace {
 using modjscc::test::CliRun;
 using modjscc::test::expect_usage_error;
 using modjscc::test::json_keys;
-using modjscc::test::read_file;
 using modjscc::test::lines;
+using modjscc::test::read_file;
 using modjscc::test::run_cli;
 
 TEST(CliOptimize, JsonHasExactlyTheDocumentedKeys) {

@@ -82,7 +82,8 @@ TEST(CliSimulate, SameBytesForAnyThreadCount) {
 TEST(CliSimulate, WritesTheFileAtomically) {
   const std::string path = testing::TempDir() + "modjscc_simulate.csv";
   ASSERT_EQ(run_cli("simulate --scheme uncertain --encoder linear --scaling random --runs 16 "
-                    "--horizon 5 --quiet --out " + path)
+                    "--horizon 5 --quiet --out " +
+                    path)
                 .status,
             0);
   const std::string text = read_file(path);
@@ -104,10 +105,8 @@ TEST(CliSimulate, BadInputIsOneLineAndExitsTwo) {
   expect_usage_error("simulate --scheme linear --snr-db nan", "--snr-db = nan");
   expect_usage_error("simulate --scheme tracking --reference inf", "--reference = inf");
   expect_usage_error("simulate --scheme modulo --alpha 1", "go together");
-  expect_usage_error("simulate --scheme linear --alpha 1 --beta 1 --delta 3",
-                     "does not use");
-  expect_usage_error("simulate --scheme modulo --alpha 2 --beta 2 --delta 3",
-                     "not admissible");
+  expect_usage_error("simulate --scheme linear --alpha 1 --beta 1 --delta 3", "does not use");
+  expect_usage_error("simulate --scheme modulo --alpha 2 --beta 2 --delta 3", "not admissible");
   expect_usage_error("simulate --scheme linear --encoder two-sided",
                      "--encoder two-sided is the tracking benchmark");
 }
@@ -140,8 +139,8 @@ TEST(CliReproduce, Fig3ShowsModuloBetweenTheBenchmarkAndLinearAtThePublishedLeve
 TEST(CliReproduce, Fig4AndFig5WriteTheirCurvesAndSayWhereTheyDiffer) {
   const std::string folder = testing::TempDir() + "modjscc_fig45";
   for (const std::string figure : {"fig4", "fig5"}) {
-    const CliRun r = run_cli("reproduce " + figure + " --quiet --runs 64 --horizon 40 --out " +
-                             folder);
+    const CliRun r =
+        run_cli("reproduce " + figure + " --quiet --runs 64 --horizon 40 --out " + folder);
     ASSERT_EQ(r.status, 0) << r.err;
     const std::string csv = read_file(folder + "/" + figure + ".csv");
     EXPECT_NE(csv.find("# note: the authors' decoder ignored the controller's prediction"),

@@ -28,9 +28,8 @@ std::optional<ModuloEncoder> given_encoder(const CoefficientFlags& flags,
     if (flags.normalize) return quadrature::scaled_to_unit_power(encoder);
     const double power = quadrature::encoder_power(encoder);
     if (power > 1 + 1e-12)
-      throw std::invalid_argument(
-          "the given coefficients have E[A^2] = " + format_number(power) +
-          " > 1: not admissible (--normalize rescales them to E[A^2] = 1)");
+      throw std::invalid_argument("the given coefficients have E[A^2] = " + format_number(power) +
+                                  " > 1: not admissible (--normalize rescales them to E[A^2] = 1)");
     return encoder;
   } catch (const invalid_parameter& error) {
     rethrow_as_flag(error);

@@ -83,11 +83,11 @@ std::vector<Curve> uncertainty_curves(Scheme which, const ModuloEncoder& optimiz
                       with_code(base, SensorCode::modulo, scaling, caption_encoder)});
     curves.push_back({"linear_" + suffix, "linear, " + scaling_name,
                       with_code(base, SensorCode::linear, scaling, caption_encoder)});
-    curves.push_back({"modulo_" + suffix + "_authors",
-                      "modulo, authors' decoder (prior N(0, P_X)), " + scaling_name,
-                      with_code(base, SensorCode::modulo, scaling, caption_encoder,
-                                DecoderPrior::state_power),
-                      true});
+    curves.push_back(
+        {"modulo_" + suffix + "_authors",
+         "modulo, authors' decoder (prior N(0, P_X)), " + scaling_name,
+         with_code(base, SensorCode::modulo, scaling, caption_encoder, DecoderPrior::state_power),
+         true});
     curves.push_back({"modulo_" + suffix + "_optimized", "modulo, optimized, " + scaling_name,
                       with_code(base, SensorCode::modulo, scaling, optimized)});
   }
@@ -106,29 +106,28 @@ std::vector<Shortcut> decoder_shortcuts() {
 
 std::vector<Figure> figures() {
   const double snr6 = from_db(6), snr9 = from_db(9);
-  Figure fig3{
-      "fig3",
-      "Fig. 3: Schemes 1-3; SNR = 6 dB, sigma_W^2 = 1, lambda = 2, q = 5, r = 1, caption's "
-      "tuple (0.75, -1.18, 3.2)",
-      ControlSetup(2, 1, snr6, 5, 1),
-      1.0 / 8,
-      [](const ModuloEncoder& optimized) {
-        SimulationOptions published = scheme(Scheme::modulo), exact = scheme(Scheme::modulo),
-                          best = scheme(Scheme::modulo);
-        published.encoder = exact.encoder = caption_encoder;
-        published.mse_update = simulate::MseUpdate::linear_minus_1db;
-        best.encoder = optimized;
-        return std::vector<Curve>{
-            {"two_sided", "Scheme 1, two-sided SI (benchmark)", scheme(Scheme::two_sided)},
-            {"linear", "Scheme 2, linear", scheme(Scheme::linear)},
-            {"modulo_published", "Scheme 3 as published (linear MSE - 1 dB recursion)",
-             published, true},
-            {"modulo_caption", "Scheme 3, caption's tuple", exact},
-            {"modulo_optimized", "Scheme 3, optimized coefficients", best}};
-      },
-      {{"modulo_published", "modulo_caption",
-        "the published modulo curve's Kalman recursion assumed the linear scheme's P_{t|t} "
-        "lowered by 1 dB instead of computing the modulo code's SDR"}}};
+  Figure fig3{"fig3",
+              "Fig. 3: Schemes 1-3; SNR = 6 dB, sigma_W^2 = 1, lambda = 2, q = 5, r = 1, caption's "
+              "tuple (0.75, -1.18, 3.2)",
+              ControlSetup(2, 1, snr6, 5, 1),
+              1.0 / 8,
+              [](const ModuloEncoder& optimized) {
+                SimulationOptions published = scheme(Scheme::modulo),
+                                  exact = scheme(Scheme::modulo), best = scheme(Scheme::modulo);
+                published.encoder = exact.encoder = caption_encoder;
+                published.mse_update = simulate::MseUpdate::linear_minus_1db;
+                best.encoder = optimized;
+                return std::vector<Curve>{
+                    {"two_sided", "Scheme 1, two-sided SI (benchmark)", scheme(Scheme::two_sided)},
+                    {"linear", "Scheme 2, linear", scheme(Scheme::linear)},
+                    {"modulo_published", "Scheme 3 as published (linear MSE - 1 dB recursion)",
+                     published, true},
+                    {"modulo_caption", "Scheme 3, caption's tuple", exact},
+                    {"modulo_optimized", "Scheme 3, optimized coefficients", best}};
+              },
+              {{"modulo_published", "modulo_caption",
+                "the published modulo curve's Kalman recursion assumed the linear scheme's P_{t|t} "
+                "lowered by 1 dB instead of computing the modulo code's SDR"}}};
   Figure fig4{"fig4",
               "Fig. 4: Scheme 4; SNR = 6 dB, sigma_W^2 = 1, lambda = 2, q = 5, r = 1, L_t in "
               "[L_t/3, 3 L_t], caption's tuple (0.75, -1.18, 3.2)",
@@ -142,21 +141,22 @@ std::vector<Figure> figures() {
                 return curves;
               },
               decoder_shortcuts()};
-  Figure fig5{"fig5",
-              "Fig. 5: Scheme 5; SNR = 9 dB, sigma_W^2 = 1, lambda = 2, Q = 5 I, r = 1, R_t = "
-              "10, L_t in [L_t/3, 3 L_t], R_t in [R_t/3, 3 R_t]; cost: the state part q (X_t - R_t)^2",
-              ControlSetup(2, 1, snr9, 5, 1),
-              12.0,
-              [](const ModuloEncoder& optimized) {
-                SimulationOptions benchmark = scheme(Scheme::tracking);
-                benchmark.code = SensorCode::two_sided;
-                std::vector<Curve> curves{
-                    {"two_sided", "two-sided SI, full knowledge (benchmark)", benchmark}};
-                for (Curve& c : uncertainty_curves(Scheme::tracking, optimized))
-                  curves.push_back(std::move(c));
-                return curves;
-              },
-              decoder_shortcuts()};
+  Figure fig5{
+      "fig5",
+      "Fig. 5: Scheme 5; SNR = 9 dB, sigma_W^2 = 1, lambda = 2, Q = 5 I, r = 1, R_t = "
+      "10, L_t in [L_t/3, 3 L_t], R_t in [R_t/3, 3 R_t]; cost: the state part q (X_t - R_t)^2",
+      ControlSetup(2, 1, snr9, 5, 1),
+      12.0,
+      [](const ModuloEncoder& optimized) {
+        SimulationOptions benchmark = scheme(Scheme::tracking);
+        benchmark.code = SensorCode::two_sided;
+        std::vector<Curve> curves{
+            {"two_sided", "two-sided SI, full knowledge (benchmark)", benchmark}};
+        for (Curve& c : uncertainty_curves(Scheme::tracking, optimized))
+          curves.push_back(std::move(c));
+        return curves;
+      },
+      decoder_shortcuts()};
   return {fig3, fig4, fig5};
 }
 
@@ -204,8 +204,9 @@ std::vector<std::string> notes(const Figure& figure, const std::vector<CurveResu
     const double low = results.back().curve->options.gain_range.low * gain;
     lines.push_back(
         "note: the sensor's P_X recursion runs with the gain it assumes; at worst-case scaling, "
-        "L_min = " + format("%.4g", low, 0, 0) + " leaves |lambda - L_min| = " +
-        format("%.4g", std::abs(lambda - low), 0, 0) +
+        "L_min = " +
+        format("%.4g", low, 0, 0) +
+        " leaves |lambda - L_min| = " + format("%.4g", std::abs(lambda - low), 0, 0) +
         (std::abs(lambda - low) > 1
              ? " > 1, so P_X grows geometrically and the channel input power falls toward 0: "
                "both codes are left with the SI (see each curve's power)"
@@ -234,7 +235,8 @@ std::string gnuplot_string(const std::string& text) {
   return out + "'";
 }
 
-void draw(const std::string& path, const std::string& title, const std::vector<CurveResult>& results) {
+void draw(const std::string& path, const std::string& title,
+          const std::vector<CurveResult>& results) {
   static const char* colors[] = {"#000000", "#1f77b4", "#d62728", "#2ca02c", "#9467bd",
                                  "#ff7f0e", "#8c564b", "#e377c2", "#17becf", "#7f7f7f"};
   std::ostringstream script;
@@ -313,7 +315,8 @@ void run_figure(const Figure& figure, const FigureFlags& flags) {
     std::cout << figure.name << " (" << si.describe() << "), Jbar_T at T = " << flags.horizon
               << ", " << flags.runs << " runs:\n";
     for (const CurveResult& r : results)
-      std::cout << "  " << r.curve->column << std::string(26 - std::min<std::size_t>(25, r.curve->column.size()), ' ')
+      std::cout << "  " << r.curve->column
+                << std::string(26 - std::min<std::size_t>(25, r.curve->column.size()), ' ')
                 << level(r.result) << ", " << power(r.result) << "\n";
     for (const std::string& line : findings) std::cout << "  " << line << "\n";
     std::cout << "  wrote " << stem << ".csv and " << stem << ".png\n";

@@ -46,11 +46,13 @@ simulate::SimulationOptions simulation_options(const SimulateFlags& flags) {
   options.code = flags.encoder == "linear"      ? simulate::SensorCode::linear
                  : flags.encoder == "two-sided" ? simulate::SensorCode::two_sided
                                                 : simulate::SensorCode::modulo;
-  if (options.code == simulate::SensorCode::two_sided && options.scheme != simulate::Scheme::tracking)
-    throw std::invalid_argument("--encoder two-sided is the tracking benchmark; for regulation "
-                                "use --scheme two-sided");
-  options.scaling = flags.scaling == "random" ? simulate::Scaling::randomized
-                                              : simulate::Scaling::worst_case;
+  if (options.code == simulate::SensorCode::two_sided &&
+      options.scheme != simulate::Scheme::tracking)
+    throw std::invalid_argument(
+        "--encoder two-sided is the tracking benchmark; for regulation "
+        "use --scheme two-sided");
+  options.scaling =
+      flags.scaling == "random" ? simulate::Scaling::randomized : simulate::Scaling::worst_case;
   options.gain_range = parse_factor_range("--l-range", flags.l_range);
   options.reference_range = parse_factor_range("--r-range", flags.r_range);
   options.reference = require_finite("reference", flags.reference);
@@ -111,8 +113,8 @@ void run_simulate(const SimulateFlags& flags) {
     text = out.dump() + "\n";
   } else {
     text = "# " + provenance_line() + "\n# " + describe_simulation(setup, si, options) +
-           " | channel power " + number17(result.channel_power) + " | predicted_cost: " +
-           result.prediction + "\nt,cost_mean,cost_stderr,predicted_cost\n";
+           " | channel power " + number17(result.channel_power) +
+           " | predicted_cost: " + result.prediction + "\nt,cost_mean,cost_stderr,predicted_cost\n";
     for (std::size_t t = 0; t <= last; ++t)
       text += std::to_string(t + 1) + "," + number17(result.cost_mean[t]) + "," +
               number17(result.cost_stderr[t]) + "," +
@@ -142,7 +144,8 @@ std::string describe_simulation(const ControlSetup& setup, const SiModel& si,
   out << "scheme " << to_string(options.scheme) << " | lambda = " << setup.lambda()
       << ", sigma_W^2 = " << setup.sigma_w2() << ", SNR = " << to_db(setup.snr())
       << " dB, q = " << setup.q() << ", r = " << setup.r() << ", " << si.describe();
-  if (options.scheme == simulate::Scheme::uncertain || options.scheme == simulate::Scheme::tracking) {
+  if (options.scheme == simulate::Scheme::uncertain ||
+      options.scheme == simulate::Scheme::tracking) {
     out << " | code "
         << (options.code == simulate::SensorCode::modulo   ? "modulo"
             : options.code == simulate::SensorCode::linear ? "linear"
@@ -167,8 +170,7 @@ std::string describe_simulation(const ControlSetup& setup, const SiModel& si,
   if (options.scheme == simulate::Scheme::modulo &&
       options.mse_update == simulate::MseUpdate::linear_minus_1db)
     out << " | P_{t|t}: the authors' shortcut, linear MSE lowered by 1 dB";
-  out << " | runs " << options.runs << ", horizon " << options.horizon << ", seed "
-      << options.seed;
+  out << " | runs " << options.runs << ", horizon " << options.horizon << ", seed " << options.seed;
   return out.str();
 }
 

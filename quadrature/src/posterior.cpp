@@ -54,8 +54,7 @@ ModuloPosterior::ModuloPosterior(const ModuloEncoder& encoder) : encoder_(encode
     offsets_[k + cached_cells] = encoder_.offset(k);
 }
 
-PosteriorMoments ModuloPosterior::moments(const DecoderSetting& setting, double b,
-                                          double y) const {
+PosteriorMoments ModuloPosterior::moments(const DecoderSetting& setting, double b, double y) const {
   validate(setting);
   require_finite("b", b);
   require_finite("y", y);

@@ -61,10 +61,14 @@ bool sends_innovation(Scheme scheme) {
 // The code the sensor actually runs, whatever the scheme.
 SensorCode effective_code(const SimulationOptions& options) {
   switch (options.scheme) {
-    case Scheme::two_sided: return SensorCode::two_sided;
-    case Scheme::linear: return SensorCode::linear;
-    case Scheme::modulo: return SensorCode::modulo;
-    default: return options.code;
+    case Scheme::two_sided:
+      return SensorCode::two_sided;
+    case Scheme::linear:
+      return SensorCode::linear;
+    case Scheme::modulo:
+      return SensorCode::modulo;
+    default:
+      return options.code;
   }
 }
 
@@ -112,10 +116,10 @@ class SensorPowerModel {
     const Eigen::Matrix2d error = Eigen::Vector2d(filtered, eta_filtered).asDiagonal();
     const Eigen::Matrix2d feedback = B * assumed_gain;  // B L'
     const Eigen::Vector2d reference(0.0, assumed_reference);
-    Eigen::Matrix2d next = F * moment_ * F.transpose() +
-                           feedback * error * feedback.transpose() +
+    Eigen::Matrix2d next = F * moment_ * F.transpose() + feedback * error * feedback.transpose() +
                            F * error * feedback.transpose() + feedback * error * F.transpose() +
-                           F * mean_ * reference.transpose() + reference * mean_.transpose() * F.transpose() +
+                           F * mean_ * reference.transpose() +
+                           reference * mean_.transpose() * F.transpose() +
                            reference * reference.transpose();
     next(0, 0) += noise_;
     moment_ = 0.5 * (next + next.transpose());
@@ -166,8 +170,7 @@ class LoopModel {
     } else {
       quadrature::SdrOptions accurate;
       accurate.relative_tolerance = 1e-10;
-      sdr = quadrature::sdr_modulo(*options_.encoder, Setting(1.0, s2, setup_.snr()), accurate)
-                .sdr;
+      sdr = quadrature::sdr_modulo(*options_.encoder, Setting(1.0, s2, setup_.snr()), accurate).sdr;
     }
     return sdr_cache_[s2] = sdr;
   }
@@ -183,11 +186,13 @@ class LoopModel {
   double filtered_variance(double predicted, double pz, double state_power,
                            SdrLookup&& modulo_sdr_at) const {
     switch (code_) {
-      case SensorCode::two_sided: return two_sided_.filtered_variance(predicted, pz);
+      case SensorCode::two_sided:
+        return two_sided_.filtered_variance(predicted, pz);
       case SensorCode::linear:
         return linear_.filtered_variance(
             predicted, pz, sends_innovation(options_.scheme) ? predicted : state_power);
-      case SensorCode::modulo: return predicted / modulo_sdr_at(predicted);
+      case SensorCode::modulo:
+        return predicted / modulo_sdr_at(predicted);
     }
     return 0;
   }
@@ -228,9 +233,8 @@ class LoopModel {
       return {innovation ? prediction + decoded : decoded};
     }
     channel_input = modulo_sensor_->encode(source, p_enc);
-    const quadrature::PosteriorMoments posterior =
-        modulo_controller_->moments(channel_input + channel_noise, side_information, prior_mean,
-                                    prior_variance, pz, p_enc);
+    const quadrature::PosteriorMoments posterior = modulo_controller_->moments(
+        channel_input + channel_noise, side_information, prior_mean, prior_variance, pz, p_enc);
     return {innovation ? prediction + posterior.mean : posterior.mean, posterior.variance};
   }
 
@@ -286,8 +290,8 @@ Schedule nominal_schedule(LoopModel& model) {
   Variances v{model.setup().sigma_w2(), 0, SensorPowerModel(model.setup().sigma_w2())};
   for (int t = 0; t < horizon; ++t) {
     const double pz = model.noise_power(v.predicted);
-    const double filtered = model.filtered_variance(
-        v.predicted, pz, v.power.state_power(), [&](double P) { return model.modulo_sdr(P); });
+    const double filtered = model.filtered_variance(v.predicted, pz, v.power.state_power(),
+                                                    [&](double P) { return model.modulo_sdr(P); });
     schedule.predicted[t] = v.predicted;
     schedule.filtered[t] = filtered;
     advance(model, v, filtered, worst_case(model, t));
@@ -360,7 +364,8 @@ double simulate_run(const LoopModel& model, std::uint64_t run, double* costs) {
 std::string prediction_kind(const SimulationOptions& o, SensorCode code) {
   switch (o.scheme) {
     case Scheme::two_sided:
-    case Scheme::linear: return "exact expected cost (jointly Gaussian, linear scheme)";
+    case Scheme::linear:
+      return "exact expected cost (jointly Gaussian, linear scheme)";
     case Scheme::modulo:
       return o.mse_update == MseUpdate::sdr
                  ? "Theorem 1's Gaussian approximation: P_{t|t} = P_{t|t-1}/SDR"
@@ -370,7 +375,8 @@ std::string prediction_kind(const SimulationOptions& o, SensorCode code) {
           o.decoder_prior == DecoderPrior::prediction)
         return "exact expected cost (linear code, worst-case scaling)";
       return "";
-    case Scheme::tracking: return "";
+    case Scheme::tracking:
+      return "";
   }
   return "";
 }
@@ -379,18 +385,23 @@ std::string prediction_kind(const SimulationOptions& o, SensorCode code) {
 
 std::string to_string(Scheme scheme) {
   switch (scheme) {
-    case Scheme::two_sided: return "two-sided";
-    case Scheme::linear: return "linear";
-    case Scheme::modulo: return "modulo";
-    case Scheme::uncertain: return "uncertain";
-    case Scheme::tracking: return "tracking";
+    case Scheme::two_sided:
+      return "two-sided";
+    case Scheme::linear:
+      return "linear";
+    case Scheme::modulo:
+      return "modulo";
+    case Scheme::uncertain:
+      return "uncertain";
+    case Scheme::tracking:
+      return "tracking";
   }
   return "";
 }
 
 Scheme parse_scheme(const std::string& text) {
-  for (Scheme scheme : {Scheme::two_sided, Scheme::linear, Scheme::modulo, Scheme::uncertain,
-                        Scheme::tracking})
+  for (Scheme scheme :
+       {Scheme::two_sided, Scheme::linear, Scheme::modulo, Scheme::uncertain, Scheme::tracking})
     if (text == to_string(scheme)) return scheme;
   throw std::invalid_argument("scheme = '" + text +
                               "' is not one of the valid values {two-sided, linear, modulo, "
@@ -420,7 +431,8 @@ SimulationResult simulate_closed_loop(const ControlSetup& setup, const SiModel& 
   // Welford's running mean and sum of squared deviations over runs, in run order.
   std::vector<double> mean(horizon, 0.0), squares(horizon, 0.0);
   double power_total = 0;
-  const long block = std::clamp<long>(block_values / horizon, 1, std::min<long>(runs, max_block_runs));
+  const long block =
+      std::clamp<long>(block_values / horizon, 1, std::min<long>(runs, max_block_runs));
   std::vector<double> rows(static_cast<std::size_t>(block * horizon));
   std::vector<double> powers(static_cast<std::size_t>(block));
   std::vector<std::exception_ptr> errors(static_cast<std::size_t>(block));

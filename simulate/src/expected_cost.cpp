@@ -10,8 +10,9 @@ std::vector<double> expected_running_cost(const ControlSetup& setup,
                                           const std::vector<double>& filtered) {
   const std::size_t horizon = gains.size();
   if (horizon == 0 || predicted.size() != horizon || filtered.size() != horizon)
-    throw std::invalid_argument("expected_running_cost: gains, predicted and filtered must have "
-                                "the same non-zero length");
+    throw std::invalid_argument(
+        "expected_running_cost: gains, predicted and filtered must have "
+        "the same non-zero length");
   const double lambda = setup.lambda(), q = setup.q(), r = setup.r();
   std::vector<double> costs(horizon);
   double estimate_power = predicted[0] - filtered[0];  // M_1
@@ -22,7 +23,8 @@ std::vector<double> expected_running_cost(const ControlSetup& setup,
     costs[t] = total / static_cast<double>(t + 1);
     const double next_predicted = lambda * lambda * filtered[t] + setup.sigma_w2();
     if (t + 1 == horizon) {
-      costs[t] += q * (loop * loop * estimate_power + next_predicted) / static_cast<double>(horizon);
+      costs[t] +=
+          q * (loop * loop * estimate_power + next_predicted) / static_cast<double>(horizon);
     } else {
       estimate_power = loop * loop * estimate_power + predicted[t + 1] - filtered[t + 1];
     }

@@ -30,8 +30,7 @@ TwoSidedController::TwoSidedController(double snr) : snr_(require_positive("snr"
 double TwoSidedController::decode(double b, double y, double prior_mean, double prior_variance,
                                   double pz) const {
   const TwoSidedSplit split = two_sided_split(prior_variance, pz);
-  return prior_mean + split.rho * (y - prior_mean) +
-         std::sqrt(split.variance) * b / (1 + 1 / snr_);
+  return prior_mean + split.rho * (y - prior_mean) + std::sqrt(split.variance) * b / (1 + 1 / snr_);
 }
 
 double TwoSidedController::filtered_variance(double prior_variance, double pz) const {

@@ -38,7 +38,8 @@ class SiModel {
   bool fixed_ratio() const noexcept { return fixed_ratio_; }
   /// P_Z/P_X at prediction variance P.
   double si_noise_ratio(double prediction_variance) const;
-  /// The SI noise power P_Z at prediction variance P: sigma_Z^2 (a), or P (1 - rho_c^2)/rho_c^2 (b).
+  /// The SI noise power P_Z at prediction variance P: sigma_Z^2 (a), or P (1 - rho_c^2)/rho_c^2
+  /// (b).
   double noise_power(double prediction_variance) const;
   /// sigma_Z^2 (model a) or rho_c (model b).
   double parameter() const noexcept { return parameter_; }

@@ -56,16 +56,16 @@ struct FactorRange {
 /// What to simulate beyond the plant, cost and SI model.
 struct SimulationOptions {
   Scheme scheme = Scheme::modulo;
-  SensorCode code = SensorCode::modulo;    ///< Schemes 4-5
-  std::optional<ModuloEncoder> encoder;    ///< required for Scheme 3 and the modulo code
-  Scaling scaling = Scaling::worst_case;   ///< Schemes 4-5
-  FactorRange gain_range{1.0 / 3, 3.0};    ///< L_t in [low L_t, high L_t] (Schemes 4-5)
-  double reference = 10;                   ///< R_t (Scheme 5)
+  SensorCode code = SensorCode::modulo;       ///< Schemes 4-5
+  std::optional<ModuloEncoder> encoder;       ///< required for Scheme 3 and the modulo code
+  Scaling scaling = Scaling::worst_case;      ///< Schemes 4-5
+  FactorRange gain_range{1.0 / 3, 3.0};       ///< L_t in [low L_t, high L_t] (Schemes 4-5)
+  double reference = 10;                      ///< R_t (Scheme 5)
   FactorRange reference_range{1.0 / 3, 3.0};  ///< R_t in [low R_t, high R_t] (Scheme 5)
-  MseUpdate mse_update = MseUpdate::sdr;            ///< Scheme 3
+  MseUpdate mse_update = MseUpdate::sdr;      ///< Scheme 3
   DecoderPrior decoder_prior = DecoderPrior::prediction;  ///< Schemes 4-5
-  int runs = 1024;     ///< R in [2, 2^24]
-  int horizon = 100;   ///< T in [1, 100000]
+  int runs = 1024;                                        ///< R in [2, 2^24]
+  int horizon = 100;                                      ///< T in [1, 100000]
   std::uint64_t seed = 1;
   /// Called on the calling thread after each block of runs with (runs done, runs).
   std::function<void(long, long)> progress;

@@ -33,8 +33,8 @@ class ModuloController {
     return moments(b, y, prior_mean, prior_variance, pz, p_enc).mean;
   }
   /// The full posterior summary at (b, y).
-  quadrature::PosteriorMoments moments(double b, double y, double prior_mean,
-                                       double prior_variance, double pz, double p_enc) const {
+  quadrature::PosteriorMoments moments(double b, double y, double prior_mean, double prior_variance,
+                                       double pz, double p_enc) const {
     return posterior_.moments({prior_mean, prior_variance, pz, p_enc, snr_}, b, y);
   }
   const ModuloEncoder& encoder() const noexcept { return posterior_.encoder(); }
