@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "gnuplot.hpp"
+#include "modjscc/core/invalid_parameter.hpp"
 #include "modjscc/core/riccati.hpp"
 #include "modjscc/core/setting.hpp"
 #include "output.hpp"
@@ -165,10 +166,11 @@ struct CurveResult {
   simulate::SimulationResult result;
 };
 
-const CurveResult& find(const std::vector<CurveResult>& results, const std::string& column) {
+// The curve named `column`, or null when it was not simulated (its loop diverged).
+const CurveResult* find(const std::vector<CurveResult>& results, const std::string& column) {
   for (const CurveResult& r : results)
-    if (r.curve->column == column) return r;
-  throw std::logic_error("control figure: no curve " + column);
+    if (r.curve->column == column) return &r;
+  return nullptr;
 }
 
 std::string format(const char* pattern, double a, double b, double c) {
@@ -191,8 +193,11 @@ std::vector<std::string> notes(const Figure& figure, const std::vector<CurveResu
                                const SiModel& si, int horizon) {
   std::vector<std::string> lines;
   for (const Shortcut& s : figure.shortcuts) {
-    const auto& shortcut = find(results, s.shortcut_column).result;
-    const auto& exact = find(results, s.exact_column).result;
+    const CurveResult *shortcut_curve = find(results, s.shortcut_column),
+                      *exact_curve = find(results, s.exact_column);
+    if (!shortcut_curve || !exact_curve) continue;
+    const auto& shortcut = shortcut_curve->result;
+    const auto& exact = exact_curve->result;
     const double difference = to_db(shortcut.cost_mean.back()) - to_db(exact.cost_mean.back());
     lines.push_back("note: " + s.what + ". At t = " + std::to_string(horizon) + ": " +
                     s.shortcut_column + " " + level(shortcut) + " against the exact scheme " +
@@ -217,7 +222,9 @@ std::vector<std::string> notes(const Figure& figure, const std::vector<CurveResu
     const double both = two_sided_steady_state(figure.setup, si).cost;
     const double linear = linear_steady_state(figure.setup, si).cost;
     for (auto [column, reference] : {std::pair{"two_sided", both}, std::pair{"linear", linear}}) {
-      const auto& r = find(results, column).result;
+      const CurveResult* curve = find(results, column);
+      if (!curve) continue;
+      const auto& r = curve->result;
       lines.push_back(std::string("level: ") + column + " " + level(r) + " against J_inf " +
                       format("%.5g (%.3f dB): %.2f standard errors", reference, to_db(reference),
                              (r.cost_mean.back() - reference) / r.cost_stderr.back()) +
@@ -274,13 +281,18 @@ void run_figure(const Figure& figure, const FigureFlags& flags) {
     const ModuloEncoder optimized = optimal_encoder(figure.setup, si, Representative::lattice);
     const std::vector<Curve> curves = figure.curves(optimized);
     std::vector<CurveResult> results;
+    std::vector<std::string> lost;
     Progress progress(curves.size(), 0, flags.quiet);
     for (const Curve& curve : curves) {
       SimulationOptions options = curve.options;
       options.runs = flags.runs;
       options.horizon = flags.horizon;
       options.seed = 1;  // common random numbers: the curves differ by their schemes only
-      results.push_back({&curve, simulate::simulate_closed_loop(figure.setup, si, options)});
+      try {
+        results.push_back({&curve, simulate::simulate_closed_loop(figure.setup, si, options)});
+      } catch (const outside_supported_range& error) {  // that loop diverged; keep the others
+        lost.push_back("not drawn: " + curve.column + ": " + error.what());
+      }
       progress.step();
     }
     progress.finish();
@@ -293,7 +305,8 @@ void run_figure(const Figure& figure, const FigureFlags& flags) {
       csv += "# " + r.curve->column + ": " + r.curve->title + " | " +
              describe_simulation(figure.setup, si, r.curve->options) + " | " + power(r.result) +
              "\n";
-    const std::vector<std::string> findings = notes(figure, results, si, flags.horizon);
+    std::vector<std::string> findings = notes(figure, results, si, flags.horizon);
+    findings.insert(findings.end(), lost.begin(), lost.end());
     for (const std::string& line : findings) csv += "# " + line + "\n";
     csv += "t";
     for (const CurveResult& r : results) {

@@ -208,7 +208,7 @@ class LoopModel {
   // The controller's estimate Xhat_{t|t} from (x, y, noise) at prediction (mean, P), and for
   // the modulo code its posterior variance. `channel_input` receives A_t.
   struct Estimate {
-    double mean, variance = 0;
+    double mean = 0, variance = 0;
   };
   Estimate estimate(double x, double y, double channel_noise, double prediction, double predicted,
                     double pz, double state_power, double& channel_input) const {
@@ -326,9 +326,20 @@ double simulate_run(const LoopModel& model, std::uint64_t run, double* costs) {
     const double pz = model.noise_power(predicted);
     const double y = x + std::sqrt(pz) * side.normal();
     double channel_input = 0;
-    const LoopModel::Estimate decoded =
-        model.estimate(x, y, noise_sd * channel.normal(), prediction, predicted, pz,
-                       v.power.state_power(), channel_input);
+    const double channel_noise = noise_sd * channel.normal();
+    LoopModel::Estimate decoded;
+    try {
+      decoded = model.estimate(x, y, channel_noise, prediction, predicted, pz,
+                               v.power.state_power(), channel_input);
+    } catch (const outside_supported_range& error) {
+      // A controller that has lost track (its error many prediction deviations wide) meets
+      // observations its prior calls impossible; say where, not only what.
+      throw outside_supported_range(
+          "run " + std::to_string(run) + " lost track at t = " + std::to_string(t + 1) +
+          ": X_t - Xhat_{t|t-1} = " + format_number(x - prediction) +
+          " against sqrt(P_{t|t-1}) = " + format_number(std::sqrt(predicted)) +
+          ", the closed loop diverges at this setting (" + error.what() + ")");
+    }
     const double estimate = decoded.mean;
     power += channel_input * channel_input;
     const double shared_filtered =
