@@ -7,6 +7,16 @@ option(MODJSCC_BUILD_TESTS "Build the GoogleTest suite" ${MODJSCC_IS_TOP_LEVEL})
 option(MODJSCC_BUILD_BENCHMARKS "Build the Google Benchmark programs" ${MODJSCC_IS_TOP_LEVEL})
 option(MODJSCC_BUILD_TOOLS "Build the modjscc command-line tool" ${MODJSCC_IS_TOP_LEVEL})
 option(MODJSCC_BUILD_EXAMPLES "Build the example programs" ${MODJSCC_IS_TOP_LEVEL})
+option(MODJSCC_INSTALL "Generate the install rules (library, headers, CLI, CMake package)"
+       ${MODJSCC_IS_TOP_LEVEL})
+# The Python module: Debian's interpreter (the one python3-numpy serves), not whatever python3
+# comes first on PATH.
+if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python_EXECUTABLE /usr/bin/python3)
+endif()
+set(PYBIND11_FINDPYTHON ON)
+find_package(pybind11 2.6 CONFIG QUIET)
+option(MODJSCC_BUILD_PYTHON "Build the Python module (on when pybind11 is found)" ${pybind11_FOUND})
 
 if(MODJSCC_IS_TOP_LEVEL AND NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -22,6 +32,7 @@ find_package(Boost 1.74 REQUIRED)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(NLopt 2.7 REQUIRED)
 
+include(GNUInstallDirs)
 include(cmake/ModjsccTarget.cmake)
 
 add_subdirectory(core)
@@ -29,9 +40,40 @@ add_subdirectory(quadrature)
 add_subdirectory(optimize)
 add_subdirectory(simulate)
 
+# The umbrella target, with <modjscc/modjscc.hpp>.
 add_library(modjscc INTERFACE)
 add_library(modjscc::modjscc ALIAS modjscc)
-target_link_libraries(modjscc INTERFACE modjscc::core modjscc::quadrature modjscc::optimize modjscc::simulate)
+set_target_properties(modjscc PROPERTIES EXPORT_NAME modjscc)
+target_include_directories(modjscc INTERFACE
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(modjscc INTERFACE modjscc::core modjscc::quadrature modjscc::optimize
+                      modjscc::simulate)
+set_property(GLOBAL APPEND PROPERTY MODJSCC_PUBLIC_HEADERS
+             ${PROJECT_SOURCE_DIR}/include/modjscc/modjscc.hpp)
+
+if(MODJSCC_INSTALL)
+  include(CMakePackageConfigHelpers)
+  set(MODJSCC_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/modjscc)
+  install(TARGETS modjscc EXPORT modjsccTargets)
+  install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+  install(EXPORT modjsccTargets NAMESPACE modjscc:: DESTINATION ${MODJSCC_CMAKE_DIR})
+  configure_package_config_file(cmake/modjsccConfig.cmake.in
+    ${PROJECT_BINARY_DIR}/modjsccConfig.cmake INSTALL_DESTINATION ${MODJSCC_CMAKE_DIR})
+  # 0.x: a minor version may break the interface.
+  write_basic_package_version_file(${PROJECT_BINARY_DIR}/modjsccConfigVersion.cmake
+    COMPATIBILITY SameMinorVersion)
+  install(FILES ${PROJECT_BINARY_DIR}/modjsccConfig.cmake
+                ${PROJECT_BINARY_DIR}/modjsccConfigVersion.cmake
+          DESTINATION ${MODJSCC_CMAKE_DIR})
+  # Relocatable: the prefix is found from where the .pc file lies.
+  file(RELATIVE_PATH MODJSCC_PC_TO_PREFIX /prefix/${CMAKE_INSTALL_LIBDIR}/pkgconfig /prefix)
+  configure_file(cmake/modjscc.pc.in ${PROJECT_BINARY_DIR}/modjscc.pc @ONLY)
+  install(FILES ${PROJECT_BINARY_DIR}/modjscc.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+  # The shipped coefficient tables, where CoefficientTable::shipped() looks first.
+  install(FILES data/optimum_lattice.csv data/optimum_centroid.csv data/README.md
+          DESTINATION ${CMAKE_INSTALL_DATADIR}/modjscc)
+endif()
 
 if(MODJSCC_BUILD_TOOLS)
   add_subdirectory(tools)
@@ -42,6 +84,9 @@ if(MODJSCC_BUILD_TESTS)
 endif()
 if(MODJSCC_BUILD_EXAMPLES)
   add_subdirectory(examples)
+endif()
+if(MODJSCC_BUILD_PYTHON)
+  add_subdirectory(python)
 endif()
 if(MODJSCC_BUILD_BENCHMARKS)
   add_subdirectory(bench)

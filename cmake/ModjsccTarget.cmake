@@ -7,9 +7,19 @@ function(modjscc_add_library name)
   set_target_properties(modjscc_${name} PROPERTIES EXPORT_NAME ${name} OUTPUT_NAME modjscc_${name})
   target_include_directories(modjscc_${name} PUBLIC
     $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-    $<INSTALL_INTERFACE:include>)
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
   target_compile_features(modjscc_${name} PUBLIC cxx_std_17)
   target_compile_options(modjscc_${name} PRIVATE
     $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion>)
   target_link_libraries(modjscc_${name} PUBLIC ${ARG_DEPENDS})
+  if(MODJSCC_INSTALL)
+    install(TARGETS modjscc_${name} EXPORT modjsccTargets
+            ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+            LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+    install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+  endif()
+  # Every public header must compile on its own: one translation unit per header, built with
+  # the tests (see tests/CMakeLists.txt).
+  file(GLOB_RECURSE headers CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/include/*.hpp)
+  set_property(GLOBAL APPEND PROPERTY MODJSCC_PUBLIC_HEADERS ${headers})
 endfunction()

@@ -46,4 +46,45 @@ if(TARGET modjscc_cli)
       DEFINITIONS MODJSCC_CLI_PATH="$<TARGET_FILE:modjscc_cli>")
     add_dependencies(${name} modjscc_cli)
   endforeach()
+  # The README's command-line reference is what --help prints.
+  add_test(NAME cli_reference_in_readme
+           COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:modjscc_cli>
+                   -DREADME=${PROJECT_SOURCE_DIR}/README.md -DMODE=check
+                   -P ${PROJECT_SOURCE_DIR}/cmake/CliReference.cmake)
+  set_tests_properties(cli_reference_in_readme PROPERTIES LABELS fast)
+endif()
+
+# Every public header compiles on its own: one translation unit that includes just it.
+get_property(public_headers GLOBAL PROPERTY MODJSCC_PUBLIC_HEADERS)
+set(header_units "")
+foreach(header IN LISTS public_headers)
+  string(REGEX REPLACE ".*/include/" "" relative "${header}")
+  string(MAKE_C_IDENTIFIER "${relative}" unit)
+  set(source ${CMAKE_CURRENT_BINARY_DIR}/header_units/${unit}.cpp)
+  file(CONFIGURE OUTPUT ${source} CONTENT "#include <${relative}>\n")
+  list(APPEND header_units ${source})
+endforeach()
+add_library(modjscc_header_units OBJECT ${header_units})
+target_link_libraries(modjscc_header_units PRIVATE modjscc::modjscc)
+target_compile_options(modjscc_header_units PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra>)
+add_test(NAME public_headers_compile_alone
+         COMMAND ${CMAKE_COMMAND} --build ${PROJECT_BINARY_DIR} --target modjscc_header_units)
+set_tests_properties(public_headers_compile_alone PROPERTIES LABELS fast)
+
+# A downstream project against the installed package, through pkg-config, and from the source
+# tree (FetchContent; it builds the library again, hence slow).
+if(MODJSCC_INSTALL)
+  foreach(mode package pkg-config subdirectory)
+    add_test(NAME consumer_${mode}
+             COMMAND ${CMAKE_COMMAND} -DMODE=${mode} -DBUILD_DIR=${PROJECT_BINARY_DIR}
+                     -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                     -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer_${mode}
+                     -DGENERATOR=${CMAKE_GENERATOR}
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer.cmake)
+    set(label fast)
+    if(mode STREQUAL "subdirectory")
+      set(label slow)
+    endif()
+    set_tests_properties(consumer_${mode} PROPERTIES LABELS ${label})
+  endforeach()
 endif()

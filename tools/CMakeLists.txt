@@ -18,3 +18,6 @@ add_executable(modjscc_cli main.cpp setting_flags.cpp control_flags.cpp bounds_c
 set_target_properties(modjscc_cli PROPERTIES OUTPUT_NAME modjscc)
 target_include_directories(modjscc_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(modjscc_cli PRIVATE modjscc::modjscc CLI11::CLI11 nlohmann_json::nlohmann_json)
+if(MODJSCC_INSTALL)
+  install(TARGETS modjscc_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endif()

@@ -10,7 +10,7 @@
 #include "modjscc/core/setting.hpp"
 #include "modjscc/optimize/horizon.hpp"
 #include "output.hpp"
-#include "version.hpp"
+#include "provenance.hpp"
 
 namespace modjscc::cli {
 namespace {
@@ -59,8 +59,8 @@ void run_horizon(const HorizonFlags& flags) {
   title << "lambda = " << setup.lambda() << ", sigma_W^2 = " << setup.sigma_w2()
         << ", SNR = " << to_db(setup.snr()) << " dB, q = " << setup.q() << ", r = " << setup.r()
         << ", " << si.describe() << ", " << flags.schedule << " modulo coefficients";
-  std::string csv =
-      "# " + version_line() + " | " + title.str() + "\nT,two_sided_cost,linear_cost,modulo_cost\n";
+  std::string csv = "# " + provenance_line() + " | " + title.str() +
+                    "\nT,two_sided_cost,linear_cost,modulo_cost\n";
   for (std::size_t t = 0; t < costs.linear.size(); ++t)
     csv += std::to_string(t + 1) + "," + number17(costs.two_sided[t]) + "," +
            number17(costs.linear[t]) + "," + number17(costs.modulo[t]) + "\n";

@@ -18,7 +18,8 @@
 int main(int argc, char** argv) {
   CLI::App app{
       "modjscc: optimized modulo JSCC encoders with receiver side information, and "
-      "LQG control-cost bounds"};
+      "LQG control-cost bounds",
+      "modjscc"};
   app.set_version_flag("--version", modjscc::cli::version_line());
   app.require_subcommand(0, 1);
   modjscc::cli::add_bounds_command(app);

@@ -14,8 +14,8 @@
 #include "modjscc/quadrature/sdr.hpp"
 #include "output.hpp"
 #include "progress.hpp"
+#include "provenance.hpp"
 #include "setting_flags.hpp"
-#include "version.hpp"
 
 namespace modjscc::cli {
 namespace {
@@ -129,7 +129,7 @@ void run_plot(const PlotFlags& flags, const std::string& title_prefix) {
   title.precision(6);
   title << title_prefix << "SDR vs SNR: P_X = " << base.px() << ", P_Z = " << base.pz()
         << " (P_X/P_Z = " << to_db(1 / base.si_noise_ratio()) << " dB)";
-  std::string csv = "# " + version_line() + " | " + title.str() + "\nsnr_db";
+  std::string csv = "# " + provenance_line() + " | " + title.str() + "\nsnr_db";
   for (const Curve& c : curves) csv += std::string(",") + c.column;
   csv += "\n";
   for (std::size_t i = 0; i < snrs.size(); ++i) {

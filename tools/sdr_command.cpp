@@ -10,6 +10,7 @@
 #include "modjscc/core/invalid_parameter.hpp"
 #include "modjscc/quadrature/power.hpp"
 #include "modjscc/quadrature/sdr.hpp"
+#include "provenance.hpp"
 #include "setting_flags.hpp"
 
 namespace modjscc::cli {
@@ -154,7 +155,7 @@ void run_sdr(const SdrFlags& flags) {
     if (flags.out.empty())
       std::cout << text;
     else
-      write_file_atomically(flags.out, text);
+      write_file_atomically(flags.out, "# " + provenance_line() + "\n" + text);
     return;
   }
   Record record;

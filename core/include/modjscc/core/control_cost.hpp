@@ -15,12 +15,13 @@ namespace modjscc {
 /// and the cost weights q >= 0, r > 0. Validated on construction.
 class ControlSetup {
  public:
+  /// Throws invalid_parameter for a non-finite lambda, sigma_w2 or snr <= 0, q < 0 or r <= 0.
   ControlSetup(double lambda, double sigma_w2, double snr, double q, double r);
-  double lambda() const noexcept { return lambda_; }
-  double sigma_w2() const noexcept { return sigma_w2_; }
-  double snr() const noexcept { return snr_; }
-  double q() const noexcept { return q_; }
-  double r() const noexcept { return r_; }
+  double lambda() const noexcept { return lambda_; }      ///< plant gain lambda
+  double sigma_w2() const noexcept { return sigma_w2_; }  ///< process noise variance sigma_W^2
+  double snr() const noexcept { return snr_; }            ///< channel SNR (linear)
+  double q() const noexcept { return q_; }                ///< state cost weight
+  double r() const noexcept { return r_; }                ///< control cost weight
 
  private:
   double lambda_, sigma_w2_, snr_, q_, r_;
@@ -32,9 +33,12 @@ class ControlSetup {
 /// step (the authors' code, and the paper's Figs. 3-5).
 class SiModel {
  public:
+  /// Model (a): Y = X + Z with Z ~ N(0, sigma_z2), sigma_z2 > 0.
   static SiModel sensor_noise(double sigma_z2);
+  /// Model (b): correlation rho_c in (0, 1) with the normalized innovation.
   static SiModel correlation(double rho_c);
 
+  /// True for model (b), whose SI ratio is the same at every step.
   bool fixed_ratio() const noexcept { return fixed_ratio_; }
   /// P_Z/P_X at prediction variance P.
   double si_noise_ratio(double prediction_variance) const;
@@ -43,6 +47,7 @@ class SiModel {
   double noise_power(double prediction_variance) const;
   /// sigma_Z^2 (model a) or rho_c (model b).
   double parameter() const noexcept { return parameter_; }
+  /// "SI noise sigma_Z^2 = ..." or "SI correlation rho_c = ...".
   std::string describe() const;
 
  private:
@@ -67,8 +72,9 @@ struct SteadyState {
 /// J_inf for a scheme whose steady-state SDR is `sdr`; throws no_steady_state if sdr <= lambda^2.
 double steady_state_cost(const ControlSetup& setup, double sdr);
 
-/// Scheme 1 (two-sided SI, the benchmark of Theorem 2) and Scheme 2 (linear), in closed form.
+/// Scheme 1's steady state (two-sided SI, the benchmark of Theorem 2), in closed form.
 SteadyState two_sided_steady_state(const ControlSetup& setup, const SiModel& si);
+/// Scheme 2's steady state (linear), in closed form.
 SteadyState linear_steady_state(const ControlSetup& setup, const SiModel& si);
 
 /// The fixed point of a scheme given its SDR as a function of s2 = P_Z/P_X (SPEC §2), by a

@@ -34,12 +34,14 @@ struct Cell {
 /// alpha, beta finite, delta > 0 and finite.
 class ModuloEncoder {
  public:
+  /// Throws invalid_parameter unless alpha, beta are finite and delta > 0 is finite.
   ModuloEncoder(double alpha, double beta, double delta,
                 Representative representative = Representative::lattice);
 
-  double alpha() const noexcept { return alpha_; }
-  double beta() const noexcept { return beta_; }
-  double delta() const noexcept { return delta_; }
+  double alpha() const noexcept { return alpha_; }  ///< gain of the coarse (digital) part
+  double beta() const noexcept { return beta_; }    ///< gain of the fine (modulo) part
+  double delta() const noexcept { return delta_; }  ///< cell width Delta
+  /// The cells' representative points t_k.
   Representative representative() const noexcept { return representative_; }
 
   /// Coset (cell) index k(x) = round(x/Delta).

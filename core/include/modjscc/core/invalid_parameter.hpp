@@ -11,9 +11,11 @@ namespace modjscc {
 /// its value and the valid range, e.g. "delta = -1 is outside the valid range (0, inf)".
 class invalid_parameter : public std::invalid_argument {
  public:
+  /// `valid_range` as text, e.g. "(0, inf)".
   invalid_parameter(std::string name, double value, std::string valid_range);
-  const std::string& name() const noexcept { return name_; }
-  double value() const noexcept { return value_; }
+  const std::string& name() const noexcept { return name_; }  ///< the parameter, e.g. "delta"
+  double value() const noexcept { return value_; }            ///< the value refused
+  /// The valid range as text.
   const std::string& valid_range() const noexcept { return valid_range_; }
 
  private:

@@ -25,6 +25,7 @@ RiccatiSolution steady_state_riccati(double lambda, double q, double r);
 struct RiccatiSchedule {
   std::vector<double> S, L;
 };
+/// Runs that recursion; throws invalid_parameter for inconsistent lengths or bad weights.
 RiccatiSchedule finite_horizon_riccati(double lambda, const std::vector<double>& q,
                                        const std::vector<double>& r);
 
@@ -37,8 +38,9 @@ struct VectorRiccatiSolution {
   Eigen::RowVector2d L;
 };
 
-/// The integral-action model's A and B for plant gain lambda.
+/// The integral-action model's A = [[lambda, 0], [-1, 1]] for plant gain lambda.
 Eigen::Matrix2d integral_action_dynamics(double lambda);
+/// The integral-action model's B = (1, 0)'.
 Eigen::Vector2d integral_action_input();
 
 /// One backward step from S_{t+1}. Q symmetric positive semidefinite, R > 0.

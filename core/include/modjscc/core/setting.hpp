@@ -16,13 +16,15 @@ double si_noise_ratio_from_correlation(double rho_c);
 /// A validated setting: P_X > 0, P_Z > 0, SNR > 0 (linear), all finite.
 class Setting {
  public:
+  /// Source power P_X, SI noise power P_Z and SNR (linear), each finite and > 0 (else
+  /// invalid_parameter).
   Setting(double px, double pz, double snr);
   /// The same with SNR given in dB.
   static Setting from_snr_db(double px, double pz, double snr_db);
 
-  double px() const noexcept { return px_; }
-  double pz() const noexcept { return pz_; }
-  double snr() const noexcept { return snr_; }
+  double px() const noexcept { return px_; }    ///< source power P_X
+  double pz() const noexcept { return pz_; }    ///< SI noise power P_Z
+  double snr() const noexcept { return snr_; }  ///< channel SNR (linear)
   /// s2 = P_Z/P_X: the SDR depends on the powers only through this ratio.
   double si_noise_ratio() const noexcept { return pz_ / px_; }
 

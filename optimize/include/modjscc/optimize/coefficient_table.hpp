@@ -31,8 +31,11 @@ class CoefficientTable {
   /// The same for a setting: SNR and P_X/P_Z in dB from it.
   ModuloEncoder at(const Setting& setting) const;
 
+  /// The grid's SNRs in dB, increasing.
   const std::vector<double>& snr_db() const { return snr_db_; }
+  /// The grid's P_X/P_Z in dB, increasing.
   const std::vector<double>& px_over_pz_db() const { return px_over_pz_db_; }
+  /// The representative the table's optima were found for.
   Representative representative() const { return representative_; }
 
  private:

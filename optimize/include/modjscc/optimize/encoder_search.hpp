@@ -41,6 +41,7 @@ enum class SearchStatus {
   failed,            ///< no usable point (the message says why)
 };
 
+/// The status's name, as written in tables and JSON.
 std::string to_string(SearchStatus status);
 
 /// The optimum found, with its status (as Ceres' Solver::Summary).
@@ -55,6 +56,7 @@ struct EncoderSearchResult {
   long evaluations = 0;  ///< SDR evaluations in all stages
   double seconds = 0;    ///< wall-clock time of the search
 
+  /// The optimum as an encoder.
   ModuloEncoder encoder() const { return ModuloEncoder(alpha, beta, delta, representative); }
 };
 

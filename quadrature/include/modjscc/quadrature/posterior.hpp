@@ -40,12 +40,14 @@ struct PosteriorMoments {
 /// normal tail each); a call allocates nothing.
 class ModuloPosterior {
  public:
+  /// The decoder of `encoder` (applied to X / sqrt(P_enc)).
   explicit ModuloPosterior(const ModuloEncoder& encoder);
 
   /// Mean, variance and evidence at (b, y). Throws invalid_parameter for an invalid setting or
   /// non-finite b, y; outside_supported_range when the posterior spans more than 200000 cells.
   PosteriorMoments moments(const DecoderSetting& setting, double b, double y) const;
 
+  /// The encoder it decodes.
   const ModuloEncoder& encoder() const noexcept { return encoder_; }
 
  private:
@@ -69,7 +71,9 @@ class PosteriorModel {
   /// E[X | B = b, Y = y].
   double mean(double b, double y) const { return moments(b, y).mean; }
 
+  /// The encoder it decodes.
   const ModuloEncoder& encoder() const noexcept { return posterior_.encoder(); }
+  /// The prior, SI noise, normalization and SNR it decodes with.
   const DecoderSetting& setting() const noexcept { return setting_; }
 
  private:

@@ -25,6 +25,7 @@ enum class SdrStatus {
   max_panels,  ///< the refinement budget ran out; the value is the best available
 };
 
+/// "converged" or "max_panels".
 std::string to_string(SdrStatus status);
 
 /// Result with status, as in Ceres' Solver::Summary.

@@ -45,6 +45,7 @@ enum class DecoderPrior {
   state_power,  ///< N(0, P_{X_t}), ignoring the controller's prediction (the authors' code)
 };
 
+/// "two-sided", "linear", "modulo", "uncertain" or "tracking".
 std::string to_string(Scheme scheme);
 Scheme parse_scheme(const std::string& text);  ///< throws std::invalid_argument naming "scheme"
 

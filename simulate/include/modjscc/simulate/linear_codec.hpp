@@ -24,7 +24,7 @@ class LinearController {
                 double p_enc) const;
   /// Its MSE P_post = 1/(1/v + 1/P_Z + SNR/P_enc) (Scheme 2: v = P_enc, SPEC §2's SDR).
   double filtered_variance(double prior_variance, double pz, double p_enc) const;
-  double snr() const noexcept { return snr_; }
+  double snr() const noexcept { return snr_; }  ///< channel SNR (linear)
 
  private:
   double snr_;

@@ -13,9 +13,11 @@ namespace modjscc::simulate {
 /// The sensor of the modulo code.
 class ModuloSensor {
  public:
+  /// The sensor of `encoder`.
   explicit ModuloSensor(const ModuloEncoder& encoder) : encoder_(encoder) {}
   /// A = f(x / sqrt(P_enc)); throws invalid_parameter unless P_enc > 0.
   double encode(double x, double p_enc) const;
+  /// The encoder it applies.
   const ModuloEncoder& encoder() const noexcept { return encoder_; }
 
  private:
@@ -37,8 +39,9 @@ class ModuloController {
                                        double pz, double p_enc) const {
     return posterior_.moments({prior_mean, prior_variance, pz, p_enc, snr_}, b, y);
   }
+  /// The encoder it decodes.
   const ModuloEncoder& encoder() const noexcept { return posterior_.encoder(); }
-  double snr() const noexcept { return snr_; }
+  double snr() const noexcept { return snr_; }  ///< channel SNR (linear)
 
  private:
   quadrature::ModuloPosterior posterior_;

@@ -26,6 +26,7 @@ std::uint64_t stream_seed(std::uint64_t seed, std::uint64_t run, Stream stream);
 /// every platform and standard library.
 class RandomStream {
  public:
+  /// The stream `stream` of run `run` under `seed`.
   RandomStream(std::uint64_t seed, std::uint64_t run, Stream stream)
       : engine_(stream_seed(seed, run, stream)) {}
   /// A standard normal draw.

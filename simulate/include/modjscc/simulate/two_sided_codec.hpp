@@ -23,7 +23,7 @@ class TwoSidedController {
   double decode(double b, double y, double prior_mean, double prior_variance, double pz) const;
   /// Its MSE (P_Z || v) / (1 + SNR).
   double filtered_variance(double prior_variance, double pz) const;
-  double snr() const noexcept { return snr_; }
+  double snr() const noexcept { return snr_; }  ///< channel SNR (linear)
 
  private:
   double snr_;

@@ -1,0 +1,30 @@
+#pragma once
+/// \file
+/// Everything modjscc offers, in one include: the model (core), the quadrature engine, the
+/// optimizers and the closed-loop simulator. Link modjscc::modjscc.
+
+#include "modjscc/core/closed_forms.hpp"
+#include "modjscc/core/control_cost.hpp"
+#include "modjscc/core/encoder.hpp"
+#include "modjscc/core/invalid_parameter.hpp"
+#include "modjscc/core/normal.hpp"
+#include "modjscc/core/riccati.hpp"
+#include "modjscc/core/setting.hpp"
+#include "modjscc/optimize/coefficient_table.hpp"
+#include "modjscc/optimize/encoder_search.hpp"
+#include "modjscc/optimize/horizon.hpp"
+#include "modjscc/optimize/steady_state.hpp"
+#include "modjscc/quadrature/adaptive.hpp"
+#include "modjscc/quadrature/gauss_rules.hpp"
+#include "modjscc/quadrature/kochman_zamir.hpp"
+#include "modjscc/quadrature/logistic_normal.hpp"
+#include "modjscc/quadrature/posterior.hpp"
+#include "modjscc/quadrature/power.hpp"
+#include "modjscc/quadrature/sdr.hpp"
+#include "modjscc/quadrature/trapezoid.hpp"
+#include "modjscc/simulate/closed_loop.hpp"
+#include "modjscc/simulate/expected_cost.hpp"
+#include "modjscc/simulate/linear_codec.hpp"
+#include "modjscc/simulate/modulo_codec.hpp"
+#include "modjscc/simulate/random_streams.hpp"
+#include "modjscc/simulate/two_sided_codec.hpp"
