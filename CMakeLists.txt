@@ -9,14 +9,19 @@ option(MODJSCC_BUILD_TOOLS "Build the modjscc command-line tool" ${MODJSCC_IS_TO
 option(MODJSCC_BUILD_EXAMPLES "Build the example programs" ${MODJSCC_IS_TOP_LEVEL})
 option(MODJSCC_INSTALL "Generate the install rules (library, headers, CLI, CMake package)"
        ${MODJSCC_IS_TOP_LEVEL})
-# The Python module: Debian's interpreter (the one python3-numpy serves), not whatever python3
-# comes first on PATH.
-if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
-  set(Python_EXECUTABLE /usr/bin/python3)
+# The Python module, at top level when pybind11 is found: for Debian's interpreter (the one
+# python3-numpy serves), not whatever python3 comes first on PATH.
+set(MODJSCC_PYTHON_DEFAULT OFF)
+if(MODJSCC_IS_TOP_LEVEL)
+  if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python_EXECUTABLE /usr/bin/python3)
+  endif()
+  set(PYBIND11_FINDPYTHON ON)
+  find_package(pybind11 2.6 CONFIG QUIET)
+  set(MODJSCC_PYTHON_DEFAULT ${pybind11_FOUND})
 endif()
-set(PYBIND11_FINDPYTHON ON)
-find_package(pybind11 2.6 CONFIG QUIET)
-option(MODJSCC_BUILD_PYTHON "Build the Python module (on when pybind11 is found)" ${pybind11_FOUND})
+option(MODJSCC_BUILD_PYTHON "Build the Python module (on at top level when pybind11 is found)"
+       ${MODJSCC_PYTHON_DEFAULT})
 
 if(MODJSCC_IS_TOP_LEVEL AND NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
