@@ -39,6 +39,7 @@ find_package(NLopt 2.7 REQUIRED)
 
 include(GNUInstallDirs)
 include(cmake/ModjsccTarget.cmake)
+include(cmake/ReadmeExampleTest.cmake)
 
 add_subdirectory(core)
 add_subdirectory(quadrature)

@@ -5,10 +5,6 @@ if(MODJSCC_BUILD_TESTS)
   add_test(NAME example_closed_loop COMMAND closed_loop_example)
   set_tests_properties(example_closed_loop PROPERTIES LABELS fast
     PASS_REGULAR_EXPRESSION "average cost [0-9.]+ over 200000 steps; Theorem 1 predicts 10\\.7")
-  # The README shows this file verbatim.
-  add_test(NAME example_closed_loop_in_readme
-    COMMAND ${CMAKE_COMMAND} -DREADME=${PROJECT_SOURCE_DIR}/README.md
-            -DEXAMPLE=${CMAKE_CURRENT_SOURCE_DIR}/closed_loop.cpp
-            -P ${PROJECT_SOURCE_DIR}/cmake/CheckReadmeExample.cmake)
-  set_tests_properties(example_closed_loop_in_readme PROPERTIES LABELS fast)
+  modjscc_add_readme_example_test(example_closed_loop_in_readme
+    ${CMAKE_CURRENT_SOURCE_DIR}/closed_loop.cpp)
 endif()

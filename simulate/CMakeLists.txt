@@ -1,4 +1,4 @@
 modjscc_add_library(simulate
   SOURCES src/random_streams.cpp src/two_sided_codec.cpp src/linear_codec.cpp src/modulo_codec.cpp
-          src/expected_cost.cpp src/closed_loop.cpp
+          src/expected_cost.cpp src/factor_range.cpp src/closed_loop.cpp
   DEPENDS modjscc::optimize Boost::headers OpenMP::OpenMP_CXX)

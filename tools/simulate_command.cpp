@@ -8,7 +8,6 @@
 
 #include "coefficient_flags.hpp"
 #include "control_flags.hpp"
-#include "factor_range.hpp"
 #include "modjscc/core/setting.hpp"
 #include "modjscc/optimize/steady_state.hpp"
 #include "modjscc/quadrature/power.hpp"
@@ -53,8 +52,8 @@ simulate::SimulationOptions simulation_options(const SimulateFlags& flags) {
         "use --scheme two-sided");
   options.scaling =
       flags.scaling == "random" ? simulate::Scaling::randomized : simulate::Scaling::worst_case;
-  options.gain_range = parse_factor_range("--l-range", flags.l_range);
-  options.reference_range = parse_factor_range("--r-range", flags.r_range);
+  options.gain_range = simulate::parse_factor_range("--l-range", flags.l_range);
+  options.reference_range = simulate::parse_factor_range("--r-range", flags.r_range);
   options.reference = require_finite("reference", flags.reference);
   options.mse_update = flags.mse_update == "authors" ? simulate::MseUpdate::linear_minus_1db
                                                      : simulate::MseUpdate::sdr;

@@ -24,6 +24,7 @@
 #include "modjscc/quadrature/trapezoid.hpp"
 #include "modjscc/simulate/closed_loop.hpp"
 #include "modjscc/simulate/expected_cost.hpp"
+#include "modjscc/simulate/factor_range.hpp"
 #include "modjscc/simulate/linear_codec.hpp"
 #include "modjscc/simulate/modulo_codec.hpp"
 #include "modjscc/simulate/random_streams.hpp"

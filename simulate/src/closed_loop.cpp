@@ -41,16 +41,8 @@ void validate(const SimulationOptions& options) {
   if (options.scheme == Scheme::uncertain && options.code == SensorCode::two_sided)
     throw std::invalid_argument(
         "code = two-sided is Scheme 1 (scheme two-sided); Scheme 4 takes modulo or linear");
-  auto check_range = [](const char* low_name, const char* high_name, FactorRange range) {
-    require_positive(low_name, range.low);
-    require_positive(high_name, range.high);
-    if (range.low > range.high)
-      throw std::invalid_argument(std::string(low_name) + " = " + format_number(range.low) +
-                                  " exceeds " + high_name + " = " + format_number(range.high) +
-                                  ": the range is inverted");
-  };
-  check_range("gain_range.low", "gain_range.high", options.gain_range);
-  check_range("reference_range.low", "reference_range.high", options.reference_range);
+  validate("gain_range", options.gain_range);
+  validate("reference_range", options.reference_range);
   require_finite("reference", options.reference);
 }
 

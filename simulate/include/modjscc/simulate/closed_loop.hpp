@@ -15,6 +15,7 @@
 
 #include "modjscc/core/control_cost.hpp"
 #include "modjscc/core/encoder.hpp"
+#include "modjscc/simulate/factor_range.hpp"
 
 namespace modjscc::simulate {
 
@@ -48,11 +49,6 @@ enum class DecoderPrior {
 /// "two-sided", "linear", "modulo", "uncertain" or "tracking".
 std::string to_string(Scheme scheme);
 Scheme parse_scheme(const std::string& text);  ///< throws std::invalid_argument naming "scheme"
-
-/// A closed interval [low, high] of factors.
-struct FactorRange {
-  double low, high;
-};
 
 /// What to simulate beyond the plant, cost and SI model.
 struct SimulationOptions {

@@ -1,11 +1,11 @@
-#include "factor_range.hpp"
+#include "modjscc/simulate/factor_range.hpp"
 
 #include <cmath>
 #include <stdexcept>
 
 #include "modjscc/core/invalid_parameter.hpp"
 
-namespace modjscc::cli {
+namespace modjscc::simulate {
 namespace {
 
 // A number ("0.5") or a fraction of two numbers ("1/3"); NaN when it is neither.
@@ -27,13 +27,7 @@ double parse_factor(const std::string& text) {
   }
 }
 
-}  // namespace
-
-simulate::FactorRange parse_factor_range(const std::string& flag, const std::string& text) {
-  const std::size_t comma = text.find(',');
-  const double low = comma == std::string::npos ? NAN : parse_factor(text.substr(0, comma));
-  const double high = comma == std::string::npos ? NAN : parse_factor(text.substr(comma + 1));
-  const std::string prefix = flag + " = '" + text + "'";
+void check(const std::string& prefix, double low, double high) {
   if (!std::isfinite(low) || !std::isfinite(high))
     throw std::invalid_argument(prefix + " is not LOW,HIGH with finite numbers, e.g. 1/3,3");
   if (!(low > 0))
@@ -42,7 +36,21 @@ simulate::FactorRange parse_factor_range(const std::string& flag, const std::str
   if (!(low <= high))
     throw std::invalid_argument(prefix + ": the range is inverted (LOW " + format_number(low) +
                                 " > HIGH " + format_number(high) + ")");
+}
+
+}  // namespace
+
+FactorRange parse_factor_range(const std::string& name, const std::string& text) {
+  const std::size_t comma = text.find(',');
+  const double low = comma == std::string::npos ? NAN : parse_factor(text.substr(0, comma));
+  const double high = comma == std::string::npos ? NAN : parse_factor(text.substr(comma + 1));
+  check(name + " = '" + text + "'", low, high);
   return {low, high};
 }
 
-}  // namespace modjscc::cli
+void validate(const std::string& name, const FactorRange& range) {
+  check(name + " = (" + format_number(range.low) + ", " + format_number(range.high) + ")",
+        range.low, range.high);
+}
+
+}  // namespace modjscc::simulate
