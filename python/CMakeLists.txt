@@ -1,0 +1,44 @@
+# The Python module `modjscc` (pybind11). The top level finds pybind11 (with FindPython, for
+# Debian's /usr/bin/python3, the interpreter python3-numpy serves) and adds this folder when
+# MODJSCC_BUILD_PYTHON is on. Use it from the build tree with
+#   PYTHONPATH=build/python /usr/bin/python3 -c "import modjscc; help(modjscc)"
+pybind11_add_module(modjscc_python MODULE src/module.cpp)
+set_target_properties(modjscc_python PROPERTIES OUTPUT_NAME modjscc)
+target_link_libraries(modjscc_python PRIVATE modjscc::modjscc)
+target_compile_definitions(modjscc_python PRIVATE MODJSCC_VERSION="${PROJECT_VERSION}")
+target_compile_options(modjscc_python PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra>)
+
+set(MODJSCC_PYTHON_INSTALL_DIR
+    "lib/python${Python_VERSION_MAJOR}.${Python_VERSION_MINOR}/dist-packages"
+    CACHE STRING "Where `make install` puts the Python module, relative to CMAKE_INSTALL_PREFIX")
+install(TARGETS modjscc_python LIBRARY DESTINATION ${MODJSCC_PYTHON_INSTALL_DIR})
+
+if(MODJSCC_BUILD_TESTS)
+  # Prints the library's values for fixed inputs (%a), for the bit-for-bit comparisons.
+  add_executable(modjscc_python_reference tests/reference.cpp)
+  target_link_libraries(modjscc_python_reference PRIVATE modjscc::modjscc)
+  target_compile_options(modjscc_python_reference PRIVATE
+    $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra>)
+
+  set(python_test_environment
+    "PYTHONPATH=$<TARGET_FILE_DIR:modjscc_python>"
+    "MODJSCC_PYTHON_REFERENCE=$<TARGET_FILE:modjscc_python_reference>")
+  if(TARGET modjscc_cli)
+    list(APPEND python_test_environment "MODJSCC_CLI=$<TARGET_FILE:modjscc_cli>")
+  else()
+    list(APPEND python_test_environment "MODJSCC_CLI=")  # the CLI comparisons are skipped
+  endif()
+  add_test(NAME python_module
+           COMMAND ${Python_EXECUTABLE} -m unittest discover -s ${CMAKE_CURRENT_SOURCE_DIR}/tests -v)
+  set_tests_properties(python_module PROPERTIES
+    ENVIRONMENT "${python_test_environment}"
+    LABELS fast)
+
+  # The README's Python example, run, and shown there verbatim.
+  add_test(NAME python_example COMMAND ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/example.py)
+  set_tests_properties(python_example PROPERTIES
+    ENVIRONMENT "PYTHONPATH=$<TARGET_FILE_DIR:modjscc_python>"
+    LABELS fast
+    PASS_REGULAR_EXPRESSION "J >= 9\\.967 \\(Theorem 2\\), modulo 13\\.064, linear 14\\.446")
+  modjscc_add_readme_example_test(python_example_in_readme ${CMAKE_CURRENT_SOURCE_DIR}/example.py)
+endif()
