@@ -3,6 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -89,6 +92,39 @@ TEST(CliSimulate, WritesTheFileAtomically) {
   const std::string text = read_file(path);
   EXPECT_EQ(lines(text), 2 + 1 + 5);
   EXPECT_NE(text.find("randomized scaling"), std::string::npos) << text;
+}
+
+// Everything after the provenance line (which names the output file).
+std::string after_first_line(const std::string& text) {
+  return text.substr(text.find('\n') + 1);
+}
+
+TEST(CliSimulate, KilledRunResumesToTheSameBytes) {
+  const std::string dir = testing::TempDir();
+  const std::string full = dir + "modjscc_sim_full.csv", resumed = dir + "modjscc_sim_resumed.csv";
+  std::remove(resumed.c_str());
+  std::remove((resumed + ".partial").c_str());
+  const std::string args =
+      "simulate --scheme modulo --alpha 0 --beta 1.19 --delta 3.1 --runs 40960 --horizon 50 "
+      "--quiet --out ";
+  ASSERT_EQ(run_cli(args + full).status, 0);
+  // SIGKILL once the first checkpoint (4096 runs) is on disk.
+  const std::string kill_script = "sh -c '" + std::string(MODJSCC_CLI_PATH) + " " + args + resumed +
+                                  " & pid=$!; while [ ! -s " + resumed +
+                                  ".partial ]; do sleep 0.01; done; kill -9 $pid; wait $pid'";
+  ASSERT_NE(std::system(kill_script.c_str()), -1);
+  ASSERT_FALSE(read_file(resumed + ".partial").empty());
+  EXPECT_TRUE(read_file(resumed).empty()) << "no output before the job is complete";
+  ASSERT_EQ(run_cli(args + resumed).status, 0);
+  EXPECT_EQ(after_first_line(read_file(resumed)), after_first_line(read_file(full)));
+  EXPECT_TRUE(read_file(resumed + ".partial").empty()) << "the journal is removed at the end";
+  // A journal of another job (here: another seed) is refused and left alone.
+  std::ofstream(resumed + ".partial") << "modjscc simulate journal | another job\n";
+  const CliRun other = run_cli(args + resumed + " --seed 2");
+  EXPECT_EQ(other.status, 2);
+  EXPECT_NE(other.err.find("journal of another job"), std::string::npos) << other.err;
+  EXPECT_FALSE(read_file(resumed + ".partial").empty());
+  std::remove((resumed + ".partial").c_str());
 }
 
 TEST(CliSimulate, BadInputIsOneLineAndExitsTwo) {

@@ -346,6 +346,24 @@ TEST(ClosedLoop, ProgressCountsUpToTheRuns) {
   }
 }
 
+TEST(ClosedLoop, ResumingFromACheckpointGivesTheSameResult) {
+  SimulationOptions o = options_for(Scheme::modulo, 10001, 20, 3);
+  o.encoder = paper_encoder;
+  std::vector<modjscc::simulate::SimulationCheckpoint> saved;
+  o.checkpoint = [&](const modjscc::simulate::SimulationCheckpoint& c) { saved.push_back(c); };
+  const SimulationResult full = simulate_closed_loop(fig3, SiModel::correlation(0.9), o);
+  ASSERT_EQ(saved.size(), 3u);  // blocks of 4096 runs
+  EXPECT_EQ(saved.back().runs_done, 10001);
+  o.checkpoint = nullptr;
+  for (std::size_t k = 0; k < saved.size(); ++k) {
+    o.resume = saved[k];
+    EXPECT_TRUE(bitwise_equal(full, simulate_closed_loop(fig3, SiModel::correlation(0.9), o)))
+        << "resumed after " << saved[k].runs_done << " runs";
+  }
+  o.resume->mean.pop_back();  // a checkpoint of another horizon
+  EXPECT_THROW(simulate_closed_loop(fig3, SiModel::correlation(0.9), o), std::invalid_argument);
+}
+
 void expect_finite(const SimulationResult& r) {
   for (std::size_t t = 0; t < r.cost_mean.size(); ++t) {
     ASSERT_TRUE(std::isfinite(r.cost_mean[t])) << "t " << t + 1;

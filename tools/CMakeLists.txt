@@ -13,7 +13,7 @@ add_executable(modjscc_cli main.cpp setting_flags.cpp control_flags.cpp bounds_c
                horizon_command.cpp gnuplot.cpp sdr_command.cpp optimize_command.cpp
                table_command.cpp plot_command.cpp grid_range.cpp progress.cpp row_journal.cpp
                example_command.cpp output.cpp coefficient_flags.cpp provenance.cpp
-               simulate_command.cpp control_figures.cpp
+               simulate_command.cpp control_figures.cpp simulation_journal.cpp
                ${CMAKE_CURRENT_BINARY_DIR}/version.cpp)
 set_target_properties(modjscc_cli PROPERTIES OUTPUT_NAME modjscc)
 target_include_directories(modjscc_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -4,6 +4,7 @@
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <sstream>
 
 #include "coefficient_flags.hpp"
@@ -15,6 +16,8 @@
 #include "progress.hpp"
 #include "provenance.hpp"
 #include "setting_flags.hpp"
+#include "simulation_journal.hpp"
+#include "version.hpp"
 
 namespace modjscc::cli {
 namespace {
@@ -71,6 +74,25 @@ simulate::SimulationOptions simulation_options(const SimulateFlags& flags) {
   return options;
 }
 
+// Every input of the job, exactly: a journal resumes only the job that wrote it.
+std::string job_signature(const ControlSetup& setup, const SiModel& si,
+                          const simulate::SimulationOptions& o) {
+  std::string text = to_string(o.scheme) + " code " + std::to_string(static_cast<int>(o.code)) +
+                     " scaling " + std::to_string(static_cast<int>(o.scaling)) + " mse " +
+                     std::to_string(static_cast<int>(o.mse_update)) + " prior " +
+                     std::to_string(static_cast<int>(o.decoder_prior));
+  for (double value : {setup.lambda(), setup.sigma_w2(), setup.snr(), setup.q(), setup.r(),
+                       si.parameter(), o.gain_range.low, o.gain_range.high, o.reference,
+                       o.reference_range.low, o.reference_range.high})
+    text += " " + number17(value);
+  text += si.fixed_ratio() ? " correlation" : " sensor-noise";
+  if (o.encoder)
+    text += " encoder " + number17(o.encoder->alpha()) + " " + number17(o.encoder->beta()) + " " +
+            number17(o.encoder->delta()) + " " + to_string(o.encoder->representative());
+  return text + " runs " + std::to_string(o.runs) + " horizon " + std::to_string(o.horizon) +
+         " seed " + std::to_string(o.seed);
+}
+
 void run_simulate(const SimulateFlags& flags) {
   const ControlSetup setup = flags.control.setup();
   const SiModel si = flags.control.si();
@@ -83,7 +105,19 @@ void run_simulate(const SimulateFlags& flags) {
   if (!options.encoder && uses_modulo_code(options))
     options.encoder = optimal_encoder(setup, si, representative);
 
-  Progress progress(static_cast<std::size_t>(options.runs), 0, flags.quiet);
+  // With --out, a checkpoint beside it after every block of runs: a killed job resumes.
+  std::optional<SimulationJournal> journal;
+  if (!flags.out.empty()) {
+    journal.emplace(flags.out + ".partial", "modjscc simulate journal | " + version_line() + " | " +
+                                                job_signature(setup, si, options));
+    options.resume = journal->load(options.horizon);
+    options.checkpoint = [&](const simulate::SimulationCheckpoint& state) {
+      if (state.runs_done < options.runs) journal->save(state);
+    };
+  }
+  Progress progress(static_cast<std::size_t>(options.runs),
+                    options.resume ? static_cast<std::size_t>(options.resume->runs_done) : 0,
+                    flags.quiet);
   options.progress = [&](long done, long) { progress.advance_to(static_cast<std::size_t>(done)); };
   const simulate::SimulationResult result = simulate::simulate_closed_loop(setup, si, options);
   progress.finish();
@@ -119,10 +153,12 @@ void run_simulate(const SimulateFlags& flags) {
               number17(result.cost_stderr[t]) + "," +
               (result.predicted_cost.empty() ? "" : number17(result.predicted_cost[t])) + "\n";
   }
-  if (flags.out.empty())
+  if (flags.out.empty()) {
     std::cout << text;
-  else
+  } else {
     write_file_atomically(flags.out, text);
+    journal->remove();
+  }
 }
 
 }  // namespace

@@ -432,14 +432,27 @@ SimulationResult simulate_closed_loop(const ControlSetup& setup, const SiModel& 
   }
 
   // Welford's running mean and sum of squared deviations over runs, in run order.
-  std::vector<double> mean(horizon, 0.0), squares(horizon, 0.0);
-  double power_total = 0;
+  SimulationCheckpoint state;
+  state.mean.assign(horizon, 0.0);
+  state.squares.assign(horizon, 0.0);
+  if (options.resume) {
+    const SimulationCheckpoint& resume = *options.resume;
+    if (resume.runs_done < 0 || resume.runs_done > runs)
+      throw invalid_parameter("resume.runs_done", static_cast<double>(resume.runs_done),
+                              "[0, runs]");
+    if (resume.mean.size() != state.mean.size() || resume.squares.size() != state.mean.size())
+      throw invalid_parameter("resume.mean.size", static_cast<double>(resume.mean.size()),
+                              "{horizon}");
+    state = resume;
+  }
+  std::vector<double>& mean = state.mean;
+  std::vector<double>& squares = state.squares;
   const long block =
       std::clamp<long>(block_values / horizon, 1, std::min<long>(runs, max_block_runs));
   std::vector<double> rows(static_cast<std::size_t>(block * horizon));
   std::vector<double> powers(static_cast<std::size_t>(block));
   std::vector<std::exception_ptr> errors(static_cast<std::size_t>(block));
-  for (long first = 0; first < runs; first += block) {
+  for (long first = state.runs_done; first < runs; first += block) {
     const long count = std::min<long>(block, runs - first);
 #pragma omp parallel for schedule(static)
     for (long i = 0; i < count; ++i) {
@@ -459,15 +472,17 @@ SimulationResult simulate_closed_loop(const ControlSetup& setup, const SiModel& 
         mean[t] += delta / n;
         squares[t] += delta * (row[t] - mean[t]);
       }
-      power_total += powers[i];
+      state.power_total += powers[i];
     }
+    state.runs_done = first + count;
+    if (options.checkpoint) options.checkpoint(state);
     if (options.progress) options.progress(first + count, runs);
   }
   result.cost_mean = mean;
   result.cost_stderr.resize(horizon);
   for (int t = 0; t < horizon; ++t)
     result.cost_stderr[t] = std::sqrt(squares[t] / (runs - 1.0) / runs);
-  result.channel_power = power_total / runs;
+  result.channel_power = state.power_total / runs;
   return result;
 }
 

@@ -50,6 +50,14 @@ enum class DecoderPrior {
 std::string to_string(Scheme scheme);
 Scheme parse_scheme(const std::string& text);  ///< throws std::invalid_argument naming "scheme"
 
+/// The accumulated state after whole blocks of runs: enough to continue a killed job to the
+/// same bytes (runs are summed in run order, so where the job stopped does not matter).
+struct SimulationCheckpoint {
+  long runs_done = 0;                 ///< runs 0 .. runs_done - 1 are summed in
+  std::vector<double> mean, squares;  ///< Welford's running mean and squared deviations per t
+  double power_total = 0;             ///< sum over those runs of their mean channel power
+};
+
 /// What to simulate beyond the plant, cost and SI model.
 struct SimulationOptions {
   Scheme scheme = Scheme::modulo;
@@ -66,6 +74,10 @@ struct SimulationOptions {
   std::uint64_t seed = 1;
   /// Called on the calling thread after each block of runs with (runs done, runs).
   std::function<void(long, long)> progress;
+  /// Called on the calling thread after each block of runs (e.g. to save it).
+  std::function<void(const SimulationCheckpoint&)> checkpoint;
+  /// Continue from a checkpoint of the same job (invalid_parameter if it does not fit).
+  std::optional<SimulationCheckpoint> resume;
 };
 
 /// Jbar_t for t = 1..T over the runs: the running average of the stage costs q X_t^2 + r U_t^2
