@@ -45,9 +45,9 @@ std::vector<Observation> observations(Encode&& encode) {
   return out;
 }
 
-void BM_ModuloDecode(benchmark::State& state) {
-  const modjscc::simulate::ModuloSensor sensor(paper_encoder);
-  const modjscc::simulate::ModuloController controller(paper_encoder, snr);
+// Decodes per second of one scheme's controller, on samples its sensor encoded.
+template <class Sensor, class Controller>
+void decode_benchmark(benchmark::State& state, const Sensor& sensor, const Controller& controller) {
   const std::vector<Observation> samples =
       observations([&](double x) { return sensor.encode(x, prior_variance); });
   std::size_t i = 0;
@@ -57,19 +57,16 @@ void BM_ModuloDecode(benchmark::State& state) {
   }
   state.SetItemsProcessed(state.iterations());
 }
+
+void BM_ModuloDecode(benchmark::State& state) {
+  decode_benchmark(state, modjscc::simulate::ModuloSensor(paper_encoder),
+                   modjscc::simulate::ModuloController(paper_encoder, snr));
+}
 BENCHMARK(BM_ModuloDecode);
 
 void BM_LinearDecode(benchmark::State& state) {
-  const modjscc::simulate::LinearSensor sensor;
-  const modjscc::simulate::LinearController controller(snr);
-  const std::vector<Observation> samples =
-      observations([&](double x) { return sensor.encode(x, prior_variance); });
-  std::size_t i = 0;
-  for (auto _ : state) {
-    const Observation& o = samples[i++ & (samples.size() - 1)];
-    benchmark::DoNotOptimize(controller.decode(o.b, o.y, 0.0, prior_variance, pz, prior_variance));
-  }
-  state.SetItemsProcessed(state.iterations());
+  decode_benchmark(state, modjscc::simulate::LinearSensor(),
+                   modjscc::simulate::LinearController(snr));
 }
 BENCHMARK(BM_LinearDecode);
 

@@ -6,7 +6,6 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <boost/math/special_functions/erf.hpp>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -19,6 +18,7 @@
 #include "modjscc/simulate/modulo_codec.hpp"
 #include "modjscc/simulate/random_streams.hpp"
 #include "modjscc/simulate/two_sided_codec.hpp"
+#include "reference_posterior.hpp"
 #include "reference_quadrature.hpp"
 
 namespace {
@@ -35,47 +35,16 @@ using modjscc::simulate::RandomStream;
 using modjscc::simulate::Stream;
 using modjscc::simulate::TwoSidedController;
 using modjscc::simulate::TwoSidedSensor;
-
-constexpr double log_2pi = 1.83787706640934548356;
-constexpr long double sqrt2_l = 1.41421356237309504880168872420969808L;
+using modjscc::test::Case;
+using modjscc::test::centroid;
+using modjscc::test::describe;
+using modjscc::test::log_gaussian;
 
 // The paper's Fig. 3: SNR 6 dB, the Scheme 1 steady state P = 1.09 as prior variance, SI of
 // correlation 0.9 with the normalized innovation (P_Z = P 0.19/0.81).
 constexpr double fig3_p = 1.0900532965;
 const double fig3_snr = std::pow(10.0, 0.6);
 const double fig3_pz = fig3_p * 0.19 / 0.81;
-
-double log_gaussian(double x, double mean, double variance) {
-  const double d = x - mean;
-  return -0.5 * (d * d / variance + std::log(variance) + log_2pi);
-}
-
-// E[Xn | Xn in [a, b)], Xn ~ N(0,1), in long double from the tail that does not cancel.
-double centroid(double a, double b) {
-  if (b <= 0) return -centroid(-b, -a);
-  const long double la = a, lb = b;
-  const long double mass =
-      a >= 0 ? 0.5L * (boost::math::erfc(la / sqrt2_l) - boost::math::erfc(lb / sqrt2_l))
-             : 1.0L - 0.5L * (boost::math::erfc(-la / sqrt2_l) + boost::math::erfc(lb / sqrt2_l));
-  return static_cast<double>(0.39894228040143267794L *
-                             (std::exp(-0.5L * la * la) - std::exp(-0.5L * lb * lb)) / mass);
-}
-
-struct Case {
-  double alpha, beta, delta;
-  Representative representative;
-  DecoderSetting setting;
-};
-
-std::string describe(const Case& c) {
-  std::ostringstream out;
-  out.precision(17);
-  out << "alpha " << c.alpha << ", beta " << c.beta << ", delta " << c.delta << ", "
-      << modjscc::to_string(c.representative) << ", mu " << c.setting.prior_mean << ", v "
-      << c.setting.prior_variance << ", pz " << c.setting.pz << ", p_enc " << c.setting.p_enc
-      << ", snr " << c.setting.snr;
-  return out.str();
-}
 
 // The encoder f(x / sqrt(P_enc)) from its definition: on cell k of the normalized source,
 // alpha t_k + beta (u - t_k), t_k the lattice point or the cell's Gaussian centroid.

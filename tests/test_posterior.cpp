@@ -5,17 +5,16 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <boost/math/special_functions/erf.hpp>
 #include <cmath>
 #include <limits>
 #include <random>
-#include <sstream>
 #include <string>
 #include <vector>
 
 #include "modjscc/core/encoder.hpp"
 #include "modjscc/core/invalid_parameter.hpp"
 #include "modjscc/quadrature/posterior.hpp"
+#include "reference_posterior.hpp"
 #include "reference_quadrature.hpp"
 
 namespace {
@@ -24,42 +23,12 @@ using modjscc::ModuloEncoder;
 using modjscc::Representative;
 using modjscc::quadrature::DecoderSetting;
 using modjscc::quadrature::PosteriorModel;
+using modjscc::test::Case;
+using modjscc::test::centroid;
+using modjscc::test::describe;
 using modjscc::test::integrate_global;
-
-constexpr double log_2pi = 1.83787706640934548356;
-constexpr long double sqrt2_l = 1.41421356237309504880168872420969808L;
-
-double log_gaussian(double x, double mean, double variance) {
-  const double d = x - mean;
-  return -0.5 * (d * d / variance + std::log(variance) + log_2pi);
-}
-
-// E[Xn | Xn in [a, b)], Xn ~ N(0,1), in long double from the tail that does not cancel.
-double centroid(double a, double b) {
-  if (b <= 0) return -centroid(-b, -a);
-  const long double la = a, lb = b;
-  const long double mass =
-      a >= 0 ? 0.5L * (boost::math::erfc(la / sqrt2_l) - boost::math::erfc(lb / sqrt2_l))
-             : 1.0L - 0.5L * (boost::math::erfc(-la / sqrt2_l) + boost::math::erfc(lb / sqrt2_l));
-  return static_cast<double>(0.39894228040143267794L *
-                             (std::exp(-0.5L * la * la) - std::exp(-0.5L * lb * lb)) / mass);
-}
-
-struct Case {
-  double alpha, beta, delta;
-  Representative representative;
-  DecoderSetting setting;
-};
-
-std::string describe(const Case& c) {
-  std::ostringstream out;
-  out.precision(17);
-  out << "alpha " << c.alpha << ", beta " << c.beta << ", delta " << c.delta << ", "
-      << modjscc::to_string(c.representative) << ", mu " << c.setting.prior_mean << ", v "
-      << c.setting.prior_variance << ", pz " << c.setting.pz << ", p_enc " << c.setting.p_enc
-      << ", snr " << c.setting.snr;
-  return out.str();
-}
+using modjscc::test::log_2pi;
+using modjscc::test::log_gaussian;
 
 struct Posterior {
   double mean, variance, log_evidence;

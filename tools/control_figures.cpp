@@ -71,10 +71,11 @@ SimulationOptions with_code(SimulationOptions options, SensorCode code, Scaling 
   return options;
 }
 
-// The curves Figs. 4 and 5 share: the modulo code and its linear counterpart under both
-// scalings, the authors' decoder, and the project's coefficients.
-std::vector<Curve> uncertainty_curves(Scheme which, const ModuloEncoder& optimized) {
-  std::vector<Curve> curves;
+// The curves Figs. 4 and 5 share after their benchmark: the modulo code and its linear
+// counterpart under both scalings, the authors' decoder, and the project's coefficients.
+std::vector<Curve> uncertainty_curves(Curve benchmark, Scheme which,
+                                      const ModuloEncoder& optimized) {
+  std::vector<Curve> curves{std::move(benchmark)};
   const SimulationOptions base = scheme(which);
   for (Scaling scaling : {Scaling::worst_case, Scaling::randomized}) {
     const std::string suffix = scaling == Scaling::worst_case ? "worst" : "random";
@@ -135,11 +136,9 @@ std::vector<Figure> figures() {
               ControlSetup(2, 1, snr6, 5, 1),
               1.0 / 6,
               [](const ModuloEncoder& optimized) {
-                std::vector<Curve> curves{
-                    {"two_sided", "Scheme 1, two-sided SI (benchmark)", scheme(Scheme::two_sided)}};
-                for (Curve& c : uncertainty_curves(Scheme::uncertain, optimized))
-                  curves.push_back(std::move(c));
-                return curves;
+                return uncertainty_curves(
+                    {"two_sided", "Scheme 1, two-sided SI (benchmark)", scheme(Scheme::two_sided)},
+                    Scheme::uncertain, optimized);
               },
               decoder_shortcuts()};
   Figure fig5{
@@ -151,11 +150,9 @@ std::vector<Figure> figures() {
       [](const ModuloEncoder& optimized) {
         SimulationOptions benchmark = scheme(Scheme::tracking);
         benchmark.code = SensorCode::two_sided;
-        std::vector<Curve> curves{
-            {"two_sided", "two-sided SI, full knowledge (benchmark)", benchmark}};
-        for (Curve& c : uncertainty_curves(Scheme::tracking, optimized))
-          curves.push_back(std::move(c));
-        return curves;
+        return uncertainty_curves(
+            {"two_sided", "two-sided SI, full knowledge (benchmark)", benchmark}, Scheme::tracking,
+            optimized);
       },
       decoder_shortcuts()};
   return {fig3, fig4, fig5};
