@@ -54,11 +54,12 @@ void add_representative_option(CLI::App& command, std::string& representative) {
 }
 
 void rethrow_as_flag(const invalid_parameter& error) {
-  std::string flag = "--" + error.name();
-  for (char& c : flag)
-    if (c == '_') c = '-';
-  throw std::invalid_argument(flag + " = " + format_number(error.value()) +
-                              " is outside the valid range " + error.valid_range());
+  throw std::invalid_argument(error.message([](const std::string& name) {
+    std::string flag = "--" + name;
+    for (char& c : flag)
+      if (c == '_') c = '-';
+    return flag;
+  }));
 }
 
 }  // namespace modjscc::cli

@@ -14,8 +14,7 @@ std::string to_string(Representative representative) {
 Representative parse_representative(const std::string& text) {
   if (text == "lattice") return Representative::lattice;
   if (text == "centroid") return Representative::centroid;
-  throw std::invalid_argument("representative = '" + text +
-                              "' is not one of the valid values {lattice, centroid}");
+  throw invalid_parameter::not_one_of("representative", text, {"lattice", "centroid"});
 }
 
 double modulo(double x, double delta) {

@@ -5,6 +5,13 @@
 #include <limits>
 
 namespace modjscc {
+namespace {
+
+// The marks around a parameter's name in a pattern: control characters, which quoted_text()
+// keeps out of user text, so a value can never pass for a name.
+constexpr char name_begin = '\x01', name_end = '\x02';
+
+}  // namespace
 
 std::string format_number(double value) {
   if (std::isnan(value)) return "nan";
@@ -17,32 +24,110 @@ std::string format_number(double value) {
   return buffer;
 }
 
+std::string parameter_name(const std::string& name) {
+  return name_begin + name + name_end;
+}
+
+std::string quoted_text(const std::string& text) {
+  std::string out;
+  for (unsigned char c : text) {
+    if (c == '\n') {
+      out += "\\n";
+    } else if (c == '\t') {
+      out += "\\t";
+    } else if (c < 0x20 || c == 0x7f) {
+      char escape[8];
+      std::snprintf(escape, sizeof escape, "\\x%02x", c);
+      out += escape;
+    } else {
+      out += static_cast<char>(c);
+    }
+  }
+  return "'" + out + "'";
+}
+
+parameter_error::parameter_error(std::string pattern)
+    : std::invalid_argument(
+          [&] {
+            std::string plain;
+            for (char c : pattern)
+              if (c != name_begin && c != name_end) plain += c;
+            return plain;
+          }()),
+      pattern_(std::move(pattern)) {}
+
+std::string parameter_error::message(const ParameterSpelling& spelling) const {
+  std::string out;
+  for (std::size_t at = 0; at < pattern_.size();) {
+    const std::size_t begin = pattern_.find(name_begin, at);
+    if (begin == std::string::npos) {
+      out += pattern_.substr(at);
+      break;
+    }
+    const std::size_t end = pattern_.find(name_end, begin);
+    out += pattern_.substr(at, begin - at) + spelling(pattern_.substr(begin + 1, end - begin - 1));
+    at = end + 1;
+  }
+  return out;
+}
+
+std::vector<std::string> parameter_error::names() const {
+  std::vector<std::string> out;
+  for (std::size_t begin = pattern_.find(name_begin); begin != std::string::npos;
+       begin = pattern_.find(name_begin, begin + 1))
+    out.push_back(pattern_.substr(begin + 1, pattern_.find(name_end, begin) - begin - 1));
+  return out;
+}
+
 invalid_parameter::invalid_parameter(std::string name, double value, std::string valid_range)
-    : std::invalid_argument(name + " = " + format_number(value) + " is outside the valid range " +
-                            valid_range),
+    : parameter_error(parameter_name(name) + " = " + format_number(value) +
+                      " is outside the valid range " + valid_range),
       name_(std::move(name)),
       value_(value),
+      value_text_(format_number(value)),
       valid_range_(std::move(valid_range)) {}
 
-double require_finite(const char* name, double value) {
+invalid_parameter::invalid_parameter(std::string name, const std::string& text,
+                                     std::string valid_range, const std::string& reason)
+    : parameter_error(parameter_name(name) + " = " + quoted_text(text) + " " + reason),
+      name_(std::move(name)),
+      value_(std::numeric_limits<double>::quiet_NaN()),
+      value_text_(text),
+      valid_range_(std::move(valid_range)) {}
+
+invalid_parameter invalid_parameter::not_one_of(const std::string& name, const std::string& text,
+                                                const std::vector<std::string>& choices) {
+  std::string list;
+  for (const std::string& choice : choices) list += (list.empty() ? "" : ", ") + choice;
+  return invalid_parameter(name, text, "{" + list + "}", "is not one of: " + list);
+}
+
+double require_finite(const std::string& name, double value) {
   if (!std::isfinite(value)) throw invalid_parameter(name, value, "(-inf, inf), finite");
   return value;
 }
 
-double require_positive(const char* name, double value) {
+double require_positive(const std::string& name, double value) {
   if (!(std::isfinite(value) && value > 0)) throw invalid_parameter(name, value, "(0, inf)");
   return value;
 }
 
-double require_non_negative(const char* name, double value) {
+double require_non_negative(const std::string& name, double value) {
   if (!(std::isfinite(value) && value >= 0)) throw invalid_parameter(name, value, "[0, inf)");
   return value;
 }
 
-double require_open_interval(const char* name, double value, double low, double high) {
+double require_open_interval(const std::string& name, double value, double low, double high) {
   if (!(std::isfinite(value) && value > low && value < high))
     throw invalid_parameter(name, value,
                             "(" + format_number(low) + ", " + format_number(high) + ")");
+  return value;
+}
+
+long require_in_range(const std::string& name, long value, long low, long high) {
+  if (value < low || value > high)
+    throw invalid_parameter(name, static_cast<double>(value),
+                            "[" + std::to_string(low) + ", " + std::to_string(high) + "]");
   return value;
 }
 

@@ -16,7 +16,7 @@ enum class Representative {
 
 /// "lattice" or "centroid".
 std::string to_string(Representative representative);
-/// Parses "lattice" or "centroid"; throws std::invalid_argument naming the parameter otherwise.
+/// Parses "lattice" or "centroid"; throws invalid_parameter naming "representative" otherwise.
 Representative parse_representative(const std::string& text);
 
 /// The modulo residual [x]_Delta = x - Delta*round(x/Delta), in [-Delta/2, Delta/2].
