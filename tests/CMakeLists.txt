@@ -52,6 +52,10 @@ if(TARGET modjscc_cli)
                    -DREADME=${PROJECT_SOURCE_DIR}/README.md -DMODE=check
                    -P ${PROJECT_SOURCE_DIR}/cmake/CliReference.cmake)
   set_tests_properties(cli_reference_in_readme PROPERTIES LABELS fast)
+  # Outputs that refactoring must leave byte-identical (README examples, table rows, figures' data).
+  add_test(NAME cli_golden_outputs
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/golden/run_golden.sh $<TARGET_FILE:modjscc_cli>)
+  set_tests_properties(cli_golden_outputs PROPERTIES LABELS fast)
 endif()
 
 # Every public header compiles on its own: one translation unit that includes just it.
