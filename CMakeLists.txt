@@ -36,6 +36,7 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(NLopt 2.7 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
 
 include(GNUInstallDirs)
 include(cmake/ModjsccTarget.cmake)
@@ -45,6 +46,7 @@ add_subdirectory(core)
 add_subdirectory(quadrature)
 add_subdirectory(optimize)
 add_subdirectory(simulate)
+add_subdirectory(api)
 
 # The umbrella target, with <modjscc/modjscc.hpp>.
 add_library(modjscc INTERFACE)
@@ -54,7 +56,7 @@ target_include_directories(modjscc INTERFACE
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(modjscc INTERFACE modjscc::core modjscc::quadrature modjscc::optimize
-                      modjscc::simulate)
+                      modjscc::simulate modjscc::api)
 set_property(GLOBAL APPEND PROPERTY MODJSCC_PUBLIC_HEADERS
              ${PROJECT_SOURCE_DIR}/include/modjscc/modjscc.hpp)
 

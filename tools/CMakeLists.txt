@@ -1,5 +1,4 @@
 find_package(CLI11 REQUIRED)
-find_package(nlohmann_json 3 REQUIRED)
 
 execute_process(COMMAND git rev-parse --short HEAD WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
                 OUTPUT_VARIABLE MODJSCC_GIT_REVISION OUTPUT_STRIP_TRAILING_WHITESPACE
@@ -9,15 +8,14 @@ if(NOT git_result EQUAL 0 OR MODJSCC_GIT_REVISION STREQUAL "")
 endif()
 configure_file(version.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/version.cpp @ONLY)
 
-add_executable(modjscc_cli main.cpp setting_flags.cpp control_flags.cpp bounds_command.cpp
-               horizon_command.cpp gnuplot.cpp sdr_command.cpp optimize_command.cpp
-               table_command.cpp plot_command.cpp grid_range.cpp progress.cpp row_journal.cpp
-               example_command.cpp output.cpp coefficient_flags.cpp provenance.cpp
+add_executable(modjscc_cli main.cpp request_flags.cpp bounds_command.cpp horizon_command.cpp
+               gnuplot.cpp sdr_command.cpp optimize_command.cpp table_command.cpp plot_command.cpp
+               progress.cpp row_journal.cpp example_command.cpp output.cpp provenance.cpp
                simulate_command.cpp control_figures.cpp simulation_journal.cpp
                ${CMAKE_CURRENT_BINARY_DIR}/version.cpp)
 set_target_properties(modjscc_cli PROPERTIES OUTPUT_NAME modjscc)
 target_include_directories(modjscc_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(modjscc_cli PRIVATE modjscc::modjscc CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(modjscc_cli PRIVATE modjscc::modjscc CLI11::CLI11)
 if(MODJSCC_INSTALL)
   install(TARGETS modjscc_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endif()

@@ -1,85 +1,23 @@
 #include "bounds_command.hpp"
 
-#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <memory>
-#include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "coefficient_flags.hpp"
-#include "control_flags.hpp"
-#include "modjscc/core/control_cost.hpp"
-#include "modjscc/core/riccati.hpp"
+#include "modjscc/api/bounds_job.hpp"
 #include "modjscc/core/setting.hpp"
-#include "modjscc/optimize/steady_state.hpp"
-#include "setting_flags.hpp"
+#include "request_flags.hpp"
 
 namespace modjscc::cli {
 namespace {
 
 struct BoundsFlags {
-  ControlFlags control;
-  CoefficientFlags coefficients;
+  api::BoundsRequest request;
   bool json = false;
 };
 
-struct Bounds {
-  ControlSetup setup;
-  SiModel si;
-  RiccatiSolution riccati;
-  SteadyState two_sided, linear;
-  optimize::ModuloSteadyState modulo;
-  bool optimized;
-};
-
-Bounds compute(const BoundsFlags& flags) {
-  const ControlSetup setup = flags.control.setup();
-  const SiModel si = flags.control.si();
-  const Representative representative = parse_representative(flags.control.representative);
-  const std::optional<ModuloEncoder> encoder = given_encoder(flags.coefficients, representative);
-  try {
-    Bounds b{setup,
-             si,
-             steady_state_riccati(setup.lambda(), setup.q(), setup.r()),
-             two_sided_steady_state(setup, si),
-             linear_steady_state(setup, si),
-             {},
-             !encoder};
-    if (encoder) {
-      b.modulo = optimize::modulo_steady_state(setup, si, *encoder);
-    } else {
-      optimize::EncoderSearchOptions options;
-      options.representative = representative;
-      b.modulo = optimize::optimal_modulo_steady_state(setup, si, options);
-    }
-    return b;
-  } catch (const invalid_parameter& error) {
-    rethrow_as_flag(error);
-  }
-}
-
-nlohmann::ordered_json state_json(const SteadyState& s) {
-  return {{"P", s.P}, {"rho", s.rho}, {"sdr", s.sdr}, {"cost", s.cost}};
-}
-
-void print_json(const Bounds& b) {
-  nlohmann::ordered_json modulo = state_json(b.modulo.state);
-  modulo["alpha"] = b.modulo.alpha;
-  modulo["beta"] = b.modulo.beta;
-  modulo["delta"] = b.modulo.delta;
-  modulo["power"] = b.modulo.power;
-  const nlohmann::ordered_json out = {{"S", b.riccati.S},
-                                      {"L", b.riccati.L},
-                                      {"two_sided", state_json(b.two_sided)},
-                                      {"linear", state_json(b.linear)},
-                                      {"modulo", modulo},
-                                      {"impossibility", b.two_sided.cost},
-                                      {"achievable", b.modulo.state.cost}};
-  std::cout << out.dump() << "\n";
-}
-
-void print_summary(const Bounds& b) {
+std::string summary(const api::BoundsReport& b) {
   const auto& s = b.setup;
   std::ostringstream out;
   out.precision(10);
@@ -115,15 +53,12 @@ void print_summary(const Bounds& b) {
       << "  Theorem 1, the modulo scheme gets J  = " << b.modulo.state.cost << " ("
       << to_db(b.modulo.state.cost) << " dB), linear " << b.linear.cost << " ("
       << to_db(b.linear.cost) << " dB)\n";
-  std::cout << out.str();
+  return out.str();
 }
 
 void run_bounds(const BoundsFlags& flags) {
-  const Bounds b = compute(flags);
-  if (flags.json)
-    print_json(b);
-  else
-    print_summary(b);
+  const api::BoundsReport report = api::run_bounds(flags.request);
+  std::cout << (flags.json ? api::to_json(report).dump() + "\n" : summary(report));
 }
 
 }  // namespace
@@ -139,8 +74,8 @@ void add_bounds_command(CLI::App& app) {
       "steady-state LQG costs: two-sided benchmark, linear and modulo schemes; Theorem 2 "
       "(impossibility) and Theorem 1 (achievable, coefficients optimized jointly with rho_inf "
       "unless given). Defaults: the paper's Fig. 3 setup");
-  add_control_options(*command, flags->control);
-  add_coefficient_options(*command, flags->coefficients);
+  add_control_options(*command, flags->request.control);
+  add_coefficient_options(*command, flags->request.coefficients);
   command->add_flag("--json", flags->json, "print one JSON object instead of the summary");
   command->callback([flags] { run_bounds(*flags); });
 }

@@ -10,6 +10,7 @@
 #include "optimize_command.hpp"
 #include "plot_command.hpp"
 #include "provenance.hpp"
+#include "request_flags.hpp"
 #include "sdr_command.hpp"
 #include "simulate_command.hpp"
 #include "table_command.hpp"
@@ -39,6 +40,9 @@ int main(int argc, char** argv) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
     std::cerr << "modjscc: error: " << e.what() << " (see --help)\n";
+    return 2;
+  } catch (const modjscc::parameter_error& e) {  // bad values, named by the request layer
+    std::cerr << "modjscc: error: " << modjscc::cli::flag_message(e) << "\n";
     return 2;
   } catch (const std::invalid_argument& e) {  // bad values, named by the library
     std::cerr << "modjscc: error: " << e.what() << "\n";

@@ -4,42 +4,22 @@
 #include <memory>
 #include <sstream>
 
+#include "modjscc/api/optimize_job.hpp"
 #include "modjscc/core/closed_forms.hpp"
-#include "setting_flags.hpp"
+#include "output.hpp"
+#include "request_flags.hpp"
 
 namespace modjscc::cli {
-
-Record optimum_fields(const optimize::EncoderSearchResult& result) {
-  return {{"representative", to_string(result.representative)},
-          {"alpha", result.alpha},
-          {"beta", result.beta},
-          {"delta", result.delta},
-          {"power", result.power},
-          {"sdr", result.sdr},
-          {"sdr_db", to_db(result.sdr)}};
-}
-
-Record optimize_record(const Setting& setting, const optimize::EncoderSearchResult& result) {
-  Record record{{"snr_db", to_db(setting.snr())}, {"px", setting.px()}, {"pz", setting.pz()}};
-  const Record optimum = optimum_fields(result);
-  record.insert(record.end(), optimum.begin(), optimum.end());
-  record.insert(record.end(), {{"sdr_linear", sdr_linear(setting)},
-                               {"sdr_two_sided", sdr_two_sided(setting)},
-                               {"evaluations", result.evaluations},
-                               {"status", to_string(result.status)}});
-  return record;
-}
-
 namespace {
 
 struct OptimizeFlags {
-  SettingFlags setting;
-  std::string representative = "lattice";
+  api::OptimizeRequest request;
   bool json = false;
 };
 
-void print_summary(const Setting& setting, const optimize::EncoderSearchResult& r,
-                   bool si_from_correlation) {
+std::string summary(const api::OptimizeReport& report, bool si_from_correlation) {
+  const Setting& setting = report.setting;
+  const optimize::EncoderSearchResult& r = report.result;
   std::ostringstream out;
   out.precision(10);
   const double linear = sdr_linear(setting), two_sided = sdr_two_sided(setting);
@@ -59,20 +39,15 @@ void print_summary(const Setting& setting, const optimize::EncoderSearchResult& 
       << to_db(two_sided / r.sdr) << " dB\n"
       << "  search          " << to_string(r.status) << " (" << r.message << "), " << r.evaluations
       << " SDR evaluations, " << r.seconds << " s\n";
-  std::cout << out.str();
+  return out.str();
 }
 
 void run_optimize(const OptimizeFlags& flags) {
-  const Setting setting = flags.setting.setting();
-  optimize::EncoderSearchOptions options;
-  options.representative = parse_representative(flags.representative);
-  const auto result = optimize::optimize_encoder(setting, options);
-  if (flags.json)
-    std::cout << to_json(optimize_record(setting, result)) << "\n";
-  else
-    print_summary(setting, result, flags.setting.si_from_correlation());
-  if (result.status == optimize::SearchStatus::failed)
-    throw std::runtime_error("the search failed: " + result.message);
+  const api::OptimizeReport report = api::run_optimize(flags.request);
+  std::cout << (flags.json ? json17(api::to_json(report)) + "\n"
+                           : summary(report, flags.request.setting.si_from_correlation()));
+  if (report.result.status == optimize::SearchStatus::failed)
+    throw std::runtime_error("the search failed: " + report.result.message);
 }
 
 }  // namespace
@@ -83,13 +58,10 @@ void add_optimize_command(CLI::App& app) {
       "optimize",
       "the modulo encoder (alpha, beta, Delta) of highest SDR under E[A^2] <= 1, with the "
       "exact MMSE decoder (global search, then local polish)");
-  add_setting_options(*command, flags->setting);
-  add_representative_option(*command, flags->representative);
+  add_setting_options(*command, flags->request.setting);
+  add_representative_option(*command, flags->request.representative);
   command->add_flag("--json", flags->json, "print one JSON object instead of the summary");
-  command->callback([flags] {
-    flags->setting.require_given();
-    run_optimize(*flags);
-  });
+  command->callback([flags] { run_optimize(*flags); });
 }
 
 }  // namespace modjscc::cli

@@ -26,38 +26,41 @@ std::string quoted(const std::string& text) {
   return out + "\"";
 }
 
-struct ValueText {
-  bool json;
-  std::string operator()(double v) const {
-    if (json && !std::isfinite(v)) return "null";
-    return number17(v);
+// A value's text: numbers with 17 digits, strings quoted in JSON and bare in CSV.
+std::string value_text(const api::Json& value, bool json) {
+  if (value.is_number_float()) {
+    const double v = value.get<double>();
+    return json && !std::isfinite(v) ? "null" : number17(v);
   }
-  std::string operator()(long v) const { return std::to_string(v); }
-  std::string operator()(bool v) const { return v ? "true" : "false"; }
-  std::string operator()(const std::string& v) const { return json ? quoted(v) : v; }
-};
+  if (value.is_number()) return value.dump();
+  if (value.is_boolean()) return value.get<bool>() ? "true" : "false";
+  if (value.is_string()) return json ? quoted(value.get<std::string>()) : value.get<std::string>();
+  return json ? "null" : "";
+}
 
 }  // namespace
 
-std::string to_json(const Record& record) {
+std::string json17(const api::Json& report) {
   std::string out = "{";
-  for (std::size_t i = 0; i < record.size(); ++i) {
-    if (i) out += ", ";
-    out += quoted(record[i].first) + ": " + std::visit(ValueText{true}, record[i].second);
-  }
+  for (const auto& item : report.items())
+    out +=
+        (out.size() > 1 ? ", " : "") + quoted(item.key()) + ": " + value_text(item.value(), true);
   return out + "}";
 }
 
-std::string csv_header(const Record& record) {
+std::string csv_header(const api::Json& report) {
   std::string out;
-  for (std::size_t i = 0; i < record.size(); ++i) out += (i ? "," : "") + record[i].first;
+  for (const auto& item : report.items()) out += (out.empty() ? "" : ",") + item.key();
   return out;
 }
 
-std::string csv_row(const Record& record) {
+std::string csv_row(const api::Json& report) {
   std::string out;
-  for (std::size_t i = 0; i < record.size(); ++i)
-    out += (i ? "," : "") + std::visit(ValueText{false}, record[i].second);
+  bool first = true;
+  for (const auto& item : report.items()) {
+    out += (first ? "" : ",") + value_text(item.value(), false);
+    first = false;
+  }
   return out;
 }
 

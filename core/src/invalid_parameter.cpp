@@ -47,14 +47,19 @@ std::string quoted_text(const std::string& text) {
 }
 
 parameter_error::parameter_error(std::string pattern)
-    : std::invalid_argument(
-          [&] {
-            std::string plain;
-            for (char c : pattern)
-              if (c != name_begin && c != name_end) plain += c;
-            return plain;
-          }()),
-      pattern_(std::move(pattern)) {}
+    : std::invalid_argument(""), pattern_(std::move(pattern)) {
+  add_context("");
+}
+
+void parameter_error::add_context(const std::string& prefix) {
+  std::string context;  // user text (a path): never a name
+  for (char c : prefix)
+    if (c != name_begin && c != name_end) context += c;
+  pattern_ = context + pattern_;
+  plain_.clear();
+  for (char c : pattern_)
+    if (c != name_begin && c != name_end) plain_ += c;
+}
 
 std::string parameter_error::message(const ParameterSpelling& spelling) const {
   std::string out;

@@ -3,7 +3,7 @@
 # it writes) with expected/NAME.txt, byte for byte but for the git revision in provenance lines.
 #   run_golden.sh CLI [check|update]
 set -euo pipefail
-cli=$1
+cli=$(realpath "$1")
 mode=${2:-check}
 here=$(cd "$(dirname "$0")" && pwd)
 work=$(mktemp -d)
@@ -16,8 +16,10 @@ while IFS='|' read -r name arguments file; do
   file=$(echo "$file" | xargs)
   rm -rf "${work:?}"/* && cp "$here/points.csv" "$work/"
   read -r -a argv <<<"$arguments"
-  if ! (cd "$work" && "$cli" "${argv[@]}" >"$work/stdout" 2>"$work/stderr"); then
-    echo "FAIL $name: exit status $? ($(head -c 300 "$work/stderr"))"
+  status=0
+  (cd "$work" && "$cli" "${argv[@]}" >"$work/stdout" 2>"$work/stderr") || status=$?
+  if ((status != 0)); then
+    echo "FAIL $name: exit status $status ($(head -c 300 "$work/stderr"))"
     failed=1
     continue
   fi

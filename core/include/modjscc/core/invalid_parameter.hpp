@@ -32,9 +32,14 @@ class parameter_error : public std::invalid_argument {
   std::string message(const ParameterSpelling& spelling) const;
   /// The parameters the message names, in order of appearance.
   std::vector<std::string> names() const;
+  /// The message with the library's names.
+  const char* what() const noexcept override { return plain_.c_str(); }
+  /// Puts `prefix` (e.g. "points.csv:3: ") before the message; for a rethrow that keeps the
+  /// error's kind.
+  void add_context(const std::string& prefix);
 
  private:
-  std::string pattern_;
+  std::string pattern_, plain_;
 };
 
 /// A parameter outside its valid range, or a text that is not one of its choices. The message

@@ -22,6 +22,9 @@ struct ModuloSteadyState {
   double optimized_for_P = 0, coupling_gap = 0;
   int optimizations = 0;  ///< encoder optimizations run
   std::string message;
+
+  /// The coefficients as an encoder.
+  ModuloEncoder encoder() const { return ModuloEncoder(alpha, beta, delta, representative); }
 };
 
 /// The fixed point of Scheme 3 with the given (admissible) encoder, its SDR to 1e-10.

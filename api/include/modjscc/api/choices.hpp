@@ -1,0 +1,108 @@
+#pragma once
+/// \file
+/// The words a user types for the library's enums (`--scheme modulo`, `scheme="two-sided"`):
+/// one table per enum, so that both faces accept and print the same words.
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include "modjscc/core/encoder.hpp"
+#include "modjscc/core/invalid_parameter.hpp"
+#include "modjscc/optimize/horizon.hpp"
+#include "modjscc/simulate/closed_loop.hpp"
+
+namespace modjscc::api {
+
+/// The output format of `table`: CSV with a provenance line, or one JSON object per line.
+enum class TableFormat { csv, jsonl };
+
+/// One word of an enum.
+template <class E>
+struct Choice {
+  E value;
+  const char* name;
+};
+
+/// The words of enum E, in the order help texts list them (specialized below).
+template <class E>
+struct Choices;
+
+template <>
+struct Choices<Representative> {
+  static constexpr std::array<Choice<Representative>, 2> list{
+      {{Representative::lattice, "lattice"}, {Representative::centroid, "centroid"}}};
+};
+template <>
+struct Choices<simulate::Scheme> {
+  static constexpr std::array<Choice<simulate::Scheme>, 5> list{
+      {{simulate::Scheme::two_sided, "two-sided"},
+       {simulate::Scheme::linear, "linear"},
+       {simulate::Scheme::modulo, "modulo"},
+       {simulate::Scheme::uncertain, "uncertain"},
+       {simulate::Scheme::tracking, "tracking"}}};
+};
+template <>
+struct Choices<simulate::SensorCode> {
+  static constexpr std::array<Choice<simulate::SensorCode>, 3> list{
+      {{simulate::SensorCode::modulo, "modulo"},
+       {simulate::SensorCode::linear, "linear"},
+       {simulate::SensorCode::two_sided, "two-sided"}}};
+};
+template <>
+struct Choices<simulate::Scaling> {
+  static constexpr std::array<Choice<simulate::Scaling>, 2> list{
+      {{simulate::Scaling::worst_case, "worst"}, {simulate::Scaling::randomized, "random"}}};
+};
+template <>
+struct Choices<simulate::MseUpdate> {
+  static constexpr std::array<Choice<simulate::MseUpdate>, 2> list{
+      {{simulate::MseUpdate::sdr, "sdr"}, {simulate::MseUpdate::linear_minus_1db, "authors"}}};
+};
+template <>
+struct Choices<simulate::DecoderPrior> {
+  static constexpr std::array<Choice<simulate::DecoderPrior>, 2> list{
+      {{simulate::DecoderPrior::prediction, "prediction"},
+       {simulate::DecoderPrior::state_power, "authors"}}};
+};
+template <>
+struct Choices<optimize::CoefficientSchedule> {
+  static constexpr std::array<Choice<optimize::CoefficientSchedule>, 2> list{
+      {{optimize::CoefficientSchedule::fixed, "fixed"},
+       {optimize::CoefficientSchedule::adaptive, "adaptive"}}};
+};
+template <>
+struct Choices<TableFormat> {
+  static constexpr std::array<Choice<TableFormat>, 2> list{
+      {{TableFormat::csv, "csv"}, {TableFormat::jsonl, "jsonl"}}};
+};
+
+/// The words of enum E.
+template <class E>
+std::vector<std::string> choice_names() {
+  std::vector<std::string> names;
+  for (const Choice<E>& choice : Choices<E>::list) names.emplace_back(choice.name);
+  return names;
+}
+
+/// The word for `value`.
+template <class E>
+std::string choice_name(E value) {
+  for (const Choice<E>& choice : Choices<E>::list)
+    if (choice.value == value) return choice.name;
+  return "";
+}
+
+/// The value `text` names; underscores read as dashes (Python's "two_sided" is "two-sided").
+/// Throws invalid_parameter naming `field` for any other word.
+template <class E>
+E parse_choice(const std::string& field, const std::string& text) {
+  std::string word = text;
+  for (char& c : word)
+    if (c == '_') c = '-';
+  for (const Choice<E>& choice : Choices<E>::list)
+    if (word == choice.name) return choice.value;
+  throw invalid_parameter::not_one_of(field, text, choice_names<E>());
+}
+
+}  // namespace modjscc::api

@@ -1,0 +1,34 @@
+#pragma once
+/// \file
+/// The `horizon` job: finite-horizon expected average costs Jbar_T, T = 1..horizon, of Schemes
+/// 1-3, next to the steady-state levels they approach.
+
+#include <optional>
+#include <string>
+
+#include "modjscc/api/setting_request.hpp"
+#include "modjscc/optimize/horizon.hpp"
+
+namespace modjscc::api {
+
+struct HorizonRequest {
+  ControlRequest control;
+  Representative representative = Representative::lattice;
+  std::optional<long> horizon;  ///< required, in [1, 20000]
+  optimize::CoefficientSchedule schedule = optimize::CoefficientSchedule::fixed;
+
+  void validate() const;
+};
+
+struct HorizonReport {
+  ControlSetup setup;
+  SiModel si;
+  optimize::HorizonCosts costs;
+  /// The steady-state levels J_inf, where the setup has them.
+  std::optional<SteadyState> two_sided, linear;
+  std::string description;  ///< the setup in words, for titles and provenance
+};
+
+HorizonReport run_horizon(const HorizonRequest& request);
+
+}  // namespace modjscc::api

@@ -1,0 +1,62 @@
+#pragma once
+/// \file
+/// The parts of a request that several jobs share: a JSCC setting (SNR, P_X, SI), given modulo
+/// coefficients, and a control setup with its SI model. Each validates every field once and
+/// names it as the request does (the faces spell the names: "--snr-db", "snr_db").
+
+#include <optional>
+
+#include "modjscc/core/control_cost.hpp"
+#include "modjscc/core/encoder.hpp"
+#include "modjscc/core/setting.hpp"
+
+namespace modjscc::api {
+
+/// The channel SNR in dB or linear, P_X, and the SI as P_Z or as a correlation rho_c.
+struct SettingRequest {
+  std::optional<double> snr_db;          ///< SNR in dB, in [-300, 300]; or
+  std::optional<double> snr;             ///< SNR, linear, in [1e-30, 1e30]
+  double px = 1.0;                       ///< source power P_X > 0
+  std::optional<double> pz;              ///< SI noise power P_Z > 0; or
+  std::optional<double> si_correlation;  ///< rho_c in (0, 1): P_Z = P_X (1 - rho_c^2)/rho_c^2
+
+  /// Throws missing_parameter, conflicting_parameters or invalid_parameter.
+  void validate() const;
+  /// The validated setting.
+  Setting setting() const;
+  /// True when the SI was given as a correlation.
+  bool si_from_correlation() const { return !pz.has_value(); }
+};
+
+/// P_Z from pz, or from si_correlation and px; validated (names the field given).
+double si_noise_power(double px, const std::optional<double>& pz,
+                      const std::optional<double>& si_correlation);
+
+/// Given modulo coefficients: all of alpha, beta, delta, or none (then the job optimizes them).
+struct CoefficientRequest {
+  std::optional<double> alpha, beta, delta;
+  Representative representative = Representative::lattice;
+  bool normalize = false;  ///< rescale the given (alpha, beta) to E[A^2] = 1
+
+  /// True when the coefficients were given.
+  bool given() const { return alpha || beta || delta; }
+  /// Throws missing_parameter for a partial triple, invalid_parameter for a bad value, and
+  /// conflicting_parameters for normalize without coefficients or a given encoder with E[A^2] >
+  /// 1 (not admissible) without normalize.
+  void validate() const;
+  /// The given encoder (after normalize), or nothing.
+  std::optional<ModuloEncoder> encoder() const;
+};
+
+/// A control setup (paper's Fig. 3 defaults) and its SI model: sigma_z2 (model a) or
+/// si_correlation (model b, 0.9 when neither is given).
+struct ControlRequest {
+  double lambda = 2, sigma_w2 = 1, snr_db = 6, q = 5, r = 1;
+  std::optional<double> sigma_z2, si_correlation;
+
+  void validate() const;
+  ControlSetup setup() const;
+  SiModel si() const;
+};
+
+}  // namespace modjscc::api

@@ -1,0 +1,82 @@
+#pragma once
+/// \file
+/// The `simulate` job: closed-loop Monte Carlo of Schemes 1-5. A request names only what its
+/// scheme reads; an option the scheme ignores is refused rather than silently dropped.
+
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+
+#include "modjscc/api/report.hpp"
+#include "modjscc/api/setting_request.hpp"
+#include "modjscc/simulate/closed_loop.hpp"
+
+namespace modjscc::api {
+
+struct SimulateRequest {
+  std::optional<simulate::Scheme> scheme;  ///< required
+  ControlRequest control;
+  CoefficientRequest coefficients;  ///< the modulo code's; optimized for the steady state if none
+  std::optional<simulate::SensorCode> encoder;          ///< Schemes 4-5 (modulo)
+  std::optional<simulate::Scaling> scaling;             ///< Schemes 4-5 (worst)
+  std::optional<simulate::FactorRange> l_range;         ///< Schemes 4-5 (1/3, 3)
+  std::optional<double> reference;                      ///< Scheme 5 (10)
+  std::optional<simulate::FactorRange> r_range;         ///< Scheme 5 (1/3, 3)
+  std::optional<simulate::MseUpdate> mse_update;        ///< Scheme 3 (sdr)
+  std::optional<simulate::DecoderPrior> decoder_prior;  ///< Schemes 4-5 (prediction)
+  long runs = 1024;                                     ///< in [2, 2^24]
+  long horizon = 100;                                   ///< in [1, 100000]
+  std::uint64_t seed = 1;
+
+  /// Throws missing_parameter (no scheme), invalid_parameter (a bad value) or
+  /// conflicting_parameters (an option the scheme does not read, e.g. mse_update for Scheme 4).
+  void validate() const;
+};
+
+/// What a simulation will run: the setup, the SI model and every option resolved (defaults
+/// filled in, the modulo code's coefficients given or optimized).
+struct SimulationPlan {
+  ControlSetup setup;
+  SiModel si;
+  simulate::SimulationOptions options;
+};
+
+/// Validates the request and resolves it (this optimizes the coefficients when needed).
+SimulationPlan plan_simulation(const SimulateRequest& request);
+
+/// True when the plan's sensor sends the modulo code (so it has coefficients).
+bool uses_modulo_code(const simulate::SimulationOptions& options);
+
+/// The steady-state optimum of the modulo code for a setup: what a simulation uses when no
+/// coefficients are given.
+ModuloEncoder optimal_encoder(const ControlSetup& setup, const SiModel& si,
+                              Representative representative);
+
+/// A plan in words (one line, "|"-separated clauses), for CSV notes and titles.
+std::string describe(const SimulationPlan& plan);
+
+/// Every input of a plan, exactly (17 digits), so a checkpoint resumes only its own job.
+std::string signature(const SimulationPlan& plan);
+
+struct SimulateReport {
+  SimulationPlan plan;
+  simulate::SimulationResult result;
+};
+
+/// Progress, checkpoint and resume hooks of a long simulation (see SimulationOptions).
+struct SimulationHooks {
+  std::function<void(long, long)> progress;
+  std::function<void(const simulate::SimulationCheckpoint&)> checkpoint;
+  std::optional<simulate::SimulationCheckpoint> resume;
+};
+
+SimulateReport run_simulation(SimulationPlan plan, const SimulationHooks& hooks = {});
+
+/// scheme, runs, horizon, cost_mean, cost_stderr, predicted_cost (at t = T; null where there
+/// is no prediction), prediction, channel_power, seed, and alpha, beta, delta, representative
+/// when the modulo code runs. Full gives the whole curves instead (t, cost_mean, cost_stderr,
+/// predicted_cost as lists) and adds si_model.
+Json to_json(const SimulateReport& report, Detail detail = Detail::standard);
+
+}  // namespace modjscc::api

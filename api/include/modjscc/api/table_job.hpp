@@ -1,0 +1,47 @@
+#pragma once
+/// \file
+/// The `table` job: the optimum encoder at every point of an (SNR, P_X/P_Z) grid, computed in
+/// parallel over points (each search single-threaded, so a point's result does not depend on
+/// the schedule), SNR major.
+
+#include <cstddef>
+#include <functional>
+#include <vector>
+
+#include "modjscc/api/report.hpp"
+#include "modjscc/core/encoder.hpp"
+
+namespace modjscc::api {
+
+struct TableRequest {
+  std::vector<double> snr_db;         ///< SNR grid in dB, values in [-300, 300]
+  std::vector<double> px_over_pz_db;  ///< SI quality grid P_X/P_Z in dB, in [-300, 300]
+  Representative representative = Representative::lattice;
+
+  /// At most this many points (refused before any work or allocation).
+  static constexpr std::size_t max_points = 10'000'000;
+  void validate() const;
+  std::size_t size() const { return snr_db.size() * px_over_pz_db.size(); }
+};
+
+/// One grid point, SNR major: point i is (snr_db[i / n], px_over_pz_db[i % n]).
+struct TablePoint {
+  double snr_db, px_over_pz_db;
+};
+TablePoint table_point(const TableRequest& request, std::size_t index);
+
+/// The row of point `point`: snr_db, px_over_pz_db, rho = P_X/(P_X + P_Z), the optimum's fields
+/// (representative, alpha, beta, delta, power, sdr, sdr_db), sdr_linear, sdr_two_sided, status.
+Json table_row(const TableRequest& request, const TablePoint& point);
+
+/// The row's keys, in order (a CSV header).
+std::vector<std::string> table_columns();
+
+/// Computes the rows of every point for which `finished(index)` is false, in parallel, and
+/// hands each to `store(index, row)`, one call at a time. On an error, the points under way
+/// finish, the others are skipped, and the first error is rethrown (rows already stored stay
+/// stored).
+void run_table(const TableRequest& request, const std::function<bool(std::size_t)>& finished,
+               const std::function<void(std::size_t, const Json&)>& store);
+
+}  // namespace modjscc::api

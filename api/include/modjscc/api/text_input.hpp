@@ -1,0 +1,39 @@
+#pragma once
+/// \file
+/// Numbers, ranges and grids from text, as the command line and CSV files give them. Strict:
+/// decimal numbers only (no hex, no empty text, nothing trailing), each error an
+/// invalid_parameter naming the field.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "modjscc/simulate/factor_range.hpp"
+
+namespace modjscc::api {
+
+/// A decimal number ("-1.5e3"), or inf/nan (which the request's validation then refuses with
+/// the valid range).
+double parse_number(const std::string& field, const std::string& text);
+
+/// A decimal integer in [low, high].
+long parse_integer(const std::string& field, const std::string& text, long low, long high);
+
+/// A decimal integer in [0, 2^64 - 1] (a seed; "-1" is refused, not wrapped).
+std::uint64_t parse_unsigned(const std::string& field, const std::string& text);
+
+/// "LOW,HIGH", each a number or a fraction ("1/3,3"), with 0 < LOW <= HIGH.
+simulate::FactorRange parse_factor_range(const std::string& field, const std::string& text);
+
+/// A grid: "START:STOP:STEP" (inclusive of STOP up to rounding) or a comma list "a,b,c". Range
+/// values are start + i*step rounded to 12 significant digits (so 0.1 steps print as 0.3, not
+/// 0.30000000000000004). Every value must be finite and lie in [lowest, highest]; at most a
+/// million values.
+std::vector<double> parse_grid(const std::string& field, const std::string& text, double lowest,
+                               double highest);
+
+/// The comma-separated fields of one CSV line, each trimmed of blanks (a trailing comma gives a
+/// last empty field).
+std::vector<std::string> split_fields(const std::string& line, char separator = ',');
+
+}  // namespace modjscc::api

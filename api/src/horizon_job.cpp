@@ -1,0 +1,48 @@
+#include "modjscc/api/horizon_job.hpp"
+
+#include <sstream>
+
+#include "modjscc/api/choices.hpp"
+#include "modjscc/core/invalid_parameter.hpp"
+
+namespace modjscc::api {
+namespace {
+
+template <class Solve>
+std::optional<SteadyState> steady_state_if_any(Solve solve) {
+  try {
+    return solve();
+  } catch (const no_steady_state&) {
+    return std::nullopt;
+  }
+}
+
+}  // namespace
+
+void HorizonRequest::validate() const {
+  control.validate();
+  if (!horizon) throw missing_parameter(parameter_name("horizon") + " is required");
+  require_in_range("horizon", *horizon, 1, 20000);
+}
+
+HorizonReport run_horizon(const HorizonRequest& request) {
+  request.validate();
+  const ControlSetup setup = request.control.setup();
+  const SiModel si = request.control.si();
+  optimize::EncoderSearchOptions options;
+  options.representative = request.representative;
+  std::ostringstream title;
+  title.precision(6);
+  title << "lambda = " << setup.lambda() << ", sigma_W^2 = " << setup.sigma_w2()
+        << ", SNR = " << to_db(setup.snr()) << " dB, q = " << setup.q() << ", r = " << setup.r()
+        << ", " << si.describe() << ", " << choice_name(request.schedule) << " modulo coefficients";
+  return {setup,
+          si,
+          optimize::horizon_costs(setup, si, static_cast<int>(*request.horizon), request.schedule,
+                                  options),
+          steady_state_if_any([&] { return two_sided_steady_state(setup, si); }),
+          steady_state_if_any([&] { return linear_steady_state(setup, si); }),
+          title.str()};
+}
+
+}  // namespace modjscc::api

@@ -1,0 +1,42 @@
+#include "modjscc/api/optimize_job.hpp"
+
+#include "modjscc/core/closed_forms.hpp"
+
+namespace modjscc::api {
+
+OptimizeReport run_optimize(const OptimizeRequest& request, bool parallel) {
+  const Setting setting = request.setting.setting();
+  optimize::EncoderSearchOptions options;
+  options.representative = request.representative;
+  options.parallel = parallel;
+  return {setting, optimize::optimize_encoder(setting, options)};
+}
+
+Json optimum_json(const optimize::EncoderSearchResult& result) {
+  return {{"representative", to_string(result.representative)},
+          {"alpha", result.alpha},
+          {"beta", result.beta},
+          {"delta", result.delta},
+          {"power", result.power},
+          {"sdr", result.sdr},
+          {"sdr_db", to_db(result.sdr)}};
+}
+
+Json to_json(const OptimizeReport& report, Detail detail) {
+  const Setting& s = report.setting;
+  const optimize::EncoderSearchResult& r = report.result;
+  Json out = {{"snr_db", to_db(s.snr())}, {"px", s.px()}, {"pz", s.pz()}};
+  out.update(optimum_json(r));
+  out["sdr_linear"] = sdr_linear(s);
+  out["sdr_two_sided"] = sdr_two_sided(s);
+  out["evaluations"] = r.evaluations;
+  out["status"] = optimize::to_string(r.status);
+  if (detail == Detail::full) {
+    out["sdr_error_estimate"] = r.sdr_error_estimate;
+    out["message"] = r.message;
+    out["seconds"] = r.seconds;
+  }
+  return out;
+}
+
+}  // namespace modjscc::api

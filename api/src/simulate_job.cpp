@@ -1,0 +1,233 @@
+#include "modjscc/api/simulate_job.hpp"
+
+#include <cstdio>
+#include <sstream>
+
+#include "modjscc/api/choices.hpp"
+#include "modjscc/core/invalid_parameter.hpp"
+#include "modjscc/optimize/steady_state.hpp"
+#include "modjscc/quadrature/power.hpp"
+
+namespace modjscc::api {
+namespace {
+
+using simulate::Scheme;
+using simulate::SensorCode;
+
+bool has_uncertain_sensor(Scheme scheme) {
+  return scheme == Scheme::uncertain || scheme == Scheme::tracking;
+}
+
+// The code the sensor sends, the request's defaults filled in.
+SensorCode sensor_code(const SimulateRequest& r) {
+  switch (*r.scheme) {
+    case Scheme::two_sided:
+      return SensorCode::two_sided;
+    case Scheme::linear:
+      return SensorCode::linear;
+    case Scheme::modulo:
+      return SensorCode::modulo;
+    default:
+      return r.encoder.value_or(SensorCode::modulo);
+  }
+}
+
+// Refuses `given` when the scheme does not read it: "--mse-update applies to ... only".
+template <class T>
+void require_unused(const std::optional<T>& given, const char* name, bool read,
+                    const SimulateRequest& r, const std::string& who_reads_it) {
+  if (!given || read) return;
+  std::string code;
+  if (has_uncertain_sensor(*r.scheme))
+    code = " with " + parameter_name("encoder") + " " + choice_name(sensor_code(r));
+  throw conflicting_parameters(parameter_name(name) + " applies to " + who_reads_it + ", not to " +
+                               parameter_name("scheme") + " " + choice_name(*r.scheme) + code);
+}
+
+void require_read_options(const SimulateRequest& r) {
+  const bool uncertain = has_uncertain_sensor(*r.scheme);
+  const bool scaled = uncertain && sensor_code(r) != SensorCode::two_sided;
+  if (r.encoder == SensorCode::two_sided && *r.scheme != Scheme::tracking)
+    throw conflicting_parameters(parameter_name("encoder") +
+                                 " two-sided is the tracking benchmark; for regulation use " +
+                                 parameter_name("scheme") + " two-sided");
+  require_unused(r.encoder, "encoder", uncertain, r, "schemes uncertain and tracking");
+  const std::string uncertain_codes =
+      "schemes uncertain and tracking with the modulo or linear code";
+  require_unused(r.scaling, "scaling", scaled, r, uncertain_codes);
+  require_unused(r.l_range, "l_range", scaled, r, uncertain_codes);
+  require_unused(r.decoder_prior, "decoder_prior", scaled, r, uncertain_codes);
+  require_unused(r.reference, "reference", *r.scheme == Scheme::tracking, r, "scheme tracking");
+  require_unused(r.r_range, "r_range", scaled && *r.scheme == Scheme::tracking, r,
+                 "scheme tracking with the modulo or linear code");
+  require_unused(r.mse_update, "mse_update", *r.scheme == Scheme::modulo, r, "scheme modulo");
+  if (r.coefficients.given() && sensor_code(r) != SensorCode::modulo)
+    throw conflicting_parameters(
+        parameter_name("alpha") + ", " + parameter_name("beta") + " and " +
+        parameter_name("delta") + " set the modulo code, which " + parameter_name("scheme") + " " +
+        choice_name(*r.scheme) +
+        (uncertain ? " with " + parameter_name("encoder") + " " + choice_name(sensor_code(r))
+                   : std::string()) +
+        " does not use");
+}
+
+void require_range(const std::optional<simulate::FactorRange>& range, const char* name) {
+  if (!range) return;
+  if (!(range->low > 0 && std::isfinite(range->low)))
+    throw invalid_parameter(name, range->low, "(0, inf) for LOW");
+  if (!std::isfinite(range->high)) throw invalid_parameter(name, range->high, "finite for HIGH");
+  if (!(range->low <= range->high))
+    throw invalid_parameter(name, range->high,
+                            "[" + format_number(range->low) + ", inf) for HIGH: HIGH >= LOW");
+}
+
+std::string number17(double value) {
+  char buffer[40];
+  std::snprintf(buffer, sizeof buffer, "%.17g", value);
+  return buffer;
+}
+
+}  // namespace
+
+void SimulateRequest::validate() const {
+  if (!scheme) throw missing_parameter(parameter_name("scheme") + " is required");
+  control.validate();
+  coefficients.validate();
+  require_read_options(*this);
+  require_range(l_range, "l_range");
+  require_range(r_range, "r_range");
+  if (reference) require_finite("reference", *reference);
+  require_in_range("runs", runs, 2, 1L << 24);
+  require_in_range("horizon", horizon, 1, 100000);
+}
+
+bool uses_modulo_code(const simulate::SimulationOptions& options) {
+  return options.scheme == Scheme::modulo ||
+         (has_uncertain_sensor(options.scheme) && options.code == SensorCode::modulo);
+}
+
+ModuloEncoder optimal_encoder(const ControlSetup& setup, const SiModel& si,
+                              Representative representative) {
+  optimize::EncoderSearchOptions search;
+  search.representative = representative;
+  return optimize::optimal_modulo_steady_state(setup, si, search).encoder();
+}
+
+SimulationPlan plan_simulation(const SimulateRequest& request) {
+  request.validate();
+  SimulationPlan plan{request.control.setup(), request.control.si(), {}};
+  simulate::SimulationOptions& o = plan.options;
+  o.scheme = *request.scheme;
+  o.code = request.encoder.value_or(SensorCode::modulo);
+  o.scaling = request.scaling.value_or(o.scaling);
+  o.gain_range = request.l_range.value_or(o.gain_range);
+  o.reference = request.reference.value_or(o.reference);
+  o.reference_range = request.r_range.value_or(o.reference_range);
+  o.mse_update = request.mse_update.value_or(o.mse_update);
+  o.decoder_prior = request.decoder_prior.value_or(o.decoder_prior);
+  o.runs = static_cast<int>(request.runs);
+  o.horizon = static_cast<int>(request.horizon);
+  o.seed = request.seed;
+  o.encoder = request.coefficients.encoder();
+  if (!o.encoder && uses_modulo_code(o))
+    o.encoder = optimal_encoder(plan.setup, plan.si, request.coefficients.representative);
+  return plan;
+}
+
+std::string describe(const SimulationPlan& plan) {
+  const ControlSetup& setup = plan.setup;
+  const simulate::SimulationOptions& options = plan.options;
+  std::ostringstream out;
+  out.precision(6);
+  out << "scheme " << to_string(options.scheme) << " | lambda = " << setup.lambda()
+      << ", sigma_W^2 = " << setup.sigma_w2() << ", SNR = " << to_db(setup.snr())
+      << " dB, q = " << setup.q() << ", r = " << setup.r() << ", " << plan.si.describe();
+  if (has_uncertain_sensor(options.scheme)) {
+    out << " | code " << choice_name(options.code) << ", "
+        << (options.scaling == simulate::Scaling::worst_case ? "worst-case" : "randomized")
+        << " scaling, L_t in [" << options.gain_range.low << ", " << options.gain_range.high
+        << "] L_t";
+    if (options.scheme == Scheme::tracking)
+      out << ", R_t = " << options.reference << " in [" << options.reference_range.low << ", "
+          << options.reference_range.high << "] R_t";
+    if (options.decoder_prior == simulate::DecoderPrior::state_power)
+      out << ", the authors' decoder prior N(0, P_X)";
+  }
+  if (options.encoder) {
+    out.precision(10);
+    out << " | " << to_string(options.encoder->representative())
+        << " encoder alpha = " << options.encoder->alpha() << ", beta = " << options.encoder->beta()
+        << ", Delta = " << options.encoder->delta()
+        << ", E[A^2] = " << quadrature::encoder_power(*options.encoder);
+    out.precision(6);
+  }
+  if (options.scheme == Scheme::modulo &&
+      options.mse_update == simulate::MseUpdate::linear_minus_1db)
+    out << " | P_{t|t}: the authors' shortcut, linear MSE lowered by 1 dB";
+  out << " | runs " << options.runs << ", horizon " << options.horizon << ", seed " << options.seed;
+  return out.str();
+}
+
+std::string signature(const SimulationPlan& plan) {
+  const ControlSetup& setup = plan.setup;
+  const simulate::SimulationOptions& o = plan.options;
+  std::string text = to_string(o.scheme) + " code " + std::to_string(static_cast<int>(o.code)) +
+                     " scaling " + std::to_string(static_cast<int>(o.scaling)) + " mse " +
+                     std::to_string(static_cast<int>(o.mse_update)) + " prior " +
+                     std::to_string(static_cast<int>(o.decoder_prior));
+  for (double value : {setup.lambda(), setup.sigma_w2(), setup.snr(), setup.q(), setup.r(),
+                       plan.si.parameter(), o.gain_range.low, o.gain_range.high, o.reference,
+                       o.reference_range.low, o.reference_range.high})
+    text += " " + number17(value);
+  text += plan.si.fixed_ratio() ? " correlation" : " sensor-noise";
+  if (o.encoder)
+    text += " encoder " + number17(o.encoder->alpha()) + " " + number17(o.encoder->beta()) + " " +
+            number17(o.encoder->delta()) + " " + to_string(o.encoder->representative());
+  return text + " runs " + std::to_string(o.runs) + " horizon " + std::to_string(o.horizon) +
+         " seed " + std::to_string(o.seed);
+}
+
+SimulateReport run_simulation(SimulationPlan plan, const SimulationHooks& hooks) {
+  plan.options.progress = hooks.progress;
+  plan.options.checkpoint = hooks.checkpoint;
+  plan.options.resume = hooks.resume;
+  simulate::SimulationResult result =
+      simulate::simulate_closed_loop(plan.setup, plan.si, plan.options);
+  plan.options.progress = nullptr;
+  plan.options.checkpoint = nullptr;
+  plan.options.resume.reset();
+  return {std::move(plan), std::move(result)};
+}
+
+Json to_json(const SimulateReport& report, Detail detail) {
+  const simulate::SimulationOptions& o = report.plan.options;
+  const simulate::SimulationResult& r = report.result;
+  const bool full = detail == Detail::full;
+  Json out = {{"scheme", to_string(o.scheme)}, {"runs", o.runs}, {"horizon", o.horizon}};
+  if (full) {
+    std::vector<long> t(r.cost_mean.size());
+    for (std::size_t k = 0; k < t.size(); ++k) t[k] = static_cast<long>(k + 1);
+    out["t"] = t;
+    out["cost_mean"] = r.cost_mean;
+    out["cost_stderr"] = r.cost_stderr;
+    out["predicted_cost"] = r.predicted_cost.empty() ? Json(nullptr) : Json(r.predicted_cost);
+  } else {
+    out["cost_mean"] = r.cost_mean.back();
+    out["cost_stderr"] = r.cost_stderr.back();
+    out["predicted_cost"] =
+        r.predicted_cost.empty() ? Json(nullptr) : Json(r.predicted_cost.back());
+  }
+  out["prediction"] = r.prediction;
+  out["channel_power"] = r.channel_power;
+  out["seed"] = o.seed;
+  if (full) out["si_model"] = report.plan.si.describe();
+  if (o.encoder) {
+    out["alpha"] = o.encoder->alpha();
+    out["beta"] = o.encoder->beta();
+    out["delta"] = o.encoder->delta();
+    out["representative"] = to_string(o.encoder->representative());
+  }
+  return out;
+}
+
+}  // namespace modjscc::api

@@ -1,0 +1,142 @@
+#include "modjscc/api/text_input.hpp"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <limits>
+#include <regex>
+
+#include "modjscc/core/invalid_parameter.hpp"
+
+namespace modjscc::api {
+namespace {
+
+bool is_decimal(const std::string& text) {
+  static const std::regex decimal(R"([+-]?((\d+\.?\d*)|(\.\d+))([eE][+-]?\d+)?)");
+  static const std::regex special(R"([+-]?(inf|infinity|nan))", std::regex::icase);
+  return std::regex_match(text, decimal) || std::regex_match(text, special);
+}
+
+std::string trimmed(const std::string& text) {
+  const auto first = text.find_first_not_of(" \t\r"), last = text.find_last_not_of(" \t\r");
+  return first == std::string::npos ? "" : text.substr(first, last - first + 1);
+}
+
+double rounded_to_12_digits(double value) {
+  char buffer[40];
+  std::snprintf(buffer, sizeof buffer, "%.12g", value);
+  return std::strtod(buffer, nullptr);
+}
+
+// A number ("0.5") or a fraction of two numbers ("1/3"); NaN when it is neither.
+double parse_factor(const std::string& text) {
+  const std::size_t slash = text.find('/');
+  if (slash == std::string::npos)
+    return is_decimal(text) ? std::strtod(text.c_str(), nullptr) : NAN;
+  const std::string top = text.substr(0, slash), bottom = text.substr(slash + 1);
+  if (!is_decimal(top) || !is_decimal(bottom)) return NAN;
+  return std::strtod(top.c_str(), nullptr) / std::strtod(bottom.c_str(), nullptr);
+}
+
+}  // namespace
+
+std::vector<std::string> split_fields(const std::string& line, char separator) {
+  std::vector<std::string> fields;
+  std::size_t start = 0;
+  for (std::size_t at = line.find(separator); at != std::string::npos;
+       at = line.find(separator, start)) {
+    fields.push_back(trimmed(line.substr(start, at - start)));
+    start = at + 1;
+  }
+  if (start < line.size() || !line.empty()) fields.push_back(trimmed(line.substr(start)));
+  return fields;
+}
+
+double parse_number(const std::string& field, const std::string& text) {
+  if (!is_decimal(text))
+    throw invalid_parameter(field, text, "a decimal number", "is not a decimal number");
+  return std::strtod(text.c_str(), nullptr);
+}
+
+long parse_integer(const std::string& field, const std::string& text, long low, long high) {
+  static const std::regex integer(R"([+-]?\d+)");
+  const std::string range = "[" + std::to_string(low) + ", " + std::to_string(high) + "]";
+  if (!std::regex_match(text, integer))
+    throw invalid_parameter(field, text, range, "is not an integer in " + range);
+  errno = 0;
+  const long long value = std::strtoll(text.c_str(), nullptr, 10);
+  if (errno == ERANGE)
+    throw invalid_parameter(field, text, range, "is outside the valid range " + range);
+  if (value < low || value > high)
+    throw invalid_parameter(field, static_cast<double>(value), range);
+  return static_cast<long>(value);
+}
+
+std::uint64_t parse_unsigned(const std::string& field, const std::string& text) {
+  static const std::regex digits(R"(\+?\d+)");
+  const std::string range = "[0, 18446744073709551615]";
+  errno = 0;
+  const unsigned long long value =
+      std::regex_match(text, digits) ? std::strtoull(text.c_str(), nullptr, 10) : 0;
+  if (!std::regex_match(text, digits) || errno == ERANGE)
+    throw invalid_parameter(field, text, range, "is not an integer in " + range);
+  return value;
+}
+
+simulate::FactorRange parse_factor_range(const std::string& field, const std::string& text) {
+  const auto parts = split_fields(text);
+  const std::string expected = "LOW,HIGH with 0 < LOW <= HIGH, each a number or a fraction";
+  if (parts.size() != 2) throw invalid_parameter(field, text, expected, "is not " + expected);
+  const simulate::FactorRange range{parse_factor(parts[0]), parse_factor(parts[1])};
+  if (!std::isfinite(range.low) || !std::isfinite(range.high))
+    throw invalid_parameter(field, text, expected,
+                            "is not LOW,HIGH with finite numbers, e.g. 1/3,3");
+  if (!(range.low > 0))
+    throw invalid_parameter(field, text, expected,
+                            "has LOW = " + format_number(range.low) + " outside (0, inf)");
+  if (!(range.low <= range.high))
+    throw invalid_parameter(field, text, expected,
+                            "is inverted (LOW " + format_number(range.low) + " > HIGH " +
+                                format_number(range.high) + ")");
+  return range;
+}
+
+std::vector<double> parse_grid(const std::string& field, const std::string& text, double lowest,
+                               double highest) {
+  const std::string expected = "START:STOP:STEP with STEP > 0 and STOP >= START, or a comma list";
+  auto fail = [&](const std::string& why) {
+    return invalid_parameter(field, text, expected,
+                             "is not a valid grid: " + why + " (expected " + expected + ")");
+  };
+  auto number = [&](const std::string& part) {
+    if (!is_decimal(part)) throw fail(quoted_text(part) + " is not a number");
+    const double value = std::strtod(part.c_str(), nullptr);
+    if (!std::isfinite(value)) throw fail(quoted_text(part) + " is not finite");
+    if (value < lowest || value > highest)
+      throw fail(quoted_text(part) + " is outside [" + format_number(lowest) + ", " +
+                 format_number(highest) + "]");
+    return value;
+  };
+  if (text.find(':') != std::string::npos) {
+    const auto parts = split_fields(text, ':');
+    if (parts.size() != 3) throw fail("a range has three fields");
+    const double start = number(parts[0]), stop = number(parts[1]), step = number(parts[2]);
+    if (!(step > 0)) throw fail("STEP must be > 0");
+    if (stop < start) throw fail("STOP is below START");
+    const double span = (stop - start) / step;
+    if (span > 1e6) throw fail("more than a million values");
+    // Inclusive of STOP up to rounding: 0:1:0.1 has 11 values.
+    const long count = static_cast<long>(std::floor(span * (1 + 1e-12) + 1e-9)) + 1;
+    std::vector<double> values;
+    for (long i = 0; i < count; ++i)
+      values.push_back(rounded_to_12_digits(start + static_cast<double>(i) * step));
+    return values;
+  }
+  std::vector<double> values;
+  for (const std::string& part : split_fields(text)) values.push_back(number(part));
+  if (values.empty()) throw fail("no values");
+  return values;
+}
+
+}  // namespace modjscc::api

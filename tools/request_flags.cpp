@@ -1,0 +1,121 @@
+#include "request_flags.hpp"
+
+#include "modjscc/api/text_input.hpp"
+#include "modjscc/core/invalid_parameter.hpp"
+
+namespace modjscc::cli {
+namespace {
+
+std::string shown(double value) {
+  return format_number(value);
+}
+
+}  // namespace
+
+std::string flag_of(const std::string& field) {
+  std::string flag = "--" + field;
+  for (char& c : flag)
+    if (c == '_') c = '-';
+  return flag;
+}
+
+std::string flag_message(const parameter_error& error) {
+  return error.message(flag_of);
+}
+
+CLI::Option* add_number(CLI::App& command, const std::string& field, double& target,
+                        const std::string& help) {
+  return command
+      .add_option_function<std::string>(
+          flag_of(field),
+          [&target, field](const std::string& text) { target = api::parse_number(field, text); },
+          help)
+      ->type_name("NUMBER")
+      ->default_str(shown(target));
+}
+
+CLI::Option* add_number(CLI::App& command, const std::string& field, std::optional<double>& target,
+                        const std::string& help) {
+  return command
+      .add_option_function<std::string>(
+          flag_of(field),
+          [&target, field](const std::string& text) { target = api::parse_number(field, text); },
+          help)
+      ->type_name("NUMBER");
+}
+
+CLI::Option* add_integer(CLI::App& command, const std::string& field, long& target, long low,
+                         long high, const std::string& help) {
+  return command
+      .add_option_function<std::string>(
+          flag_of(field),
+          [&target, field, low, high](const std::string& text) {
+            target = api::parse_integer(field, text, low, high);
+          },
+          help)
+      ->type_name("INT")
+      ->default_str(std::to_string(target));
+}
+
+CLI::Option* add_integer(CLI::App& command, const std::string& field, std::optional<long>& target,
+                         long low, long high, const std::string& help) {
+  return command
+      .add_option_function<std::string>(
+          flag_of(field),
+          [&target, field, low, high](const std::string& text) {
+            target = api::parse_integer(field, text, low, high);
+          },
+          help)
+      ->type_name("INT");
+}
+
+CLI::Option* add_text(CLI::App& command, const std::string& field, std::string& target,
+                      const std::string& help) {
+  CLI::Option* option = command.add_option(flag_of(field), target, help)->type_name("TEXT");
+  if (!target.empty()) option->default_str(target);
+  return option;
+}
+
+void add_setting_options(CLI::App& command, api::SettingRequest& request, bool with_snr) {
+  if (with_snr) {
+    add_number(command, "snr_db", request.snr_db, "channel SNR in dB");
+    add_number(command, "snr", request.snr, "channel SNR, linear (instead of --snr-db)");
+  }
+  add_number(command, "px", request.px, "source power P_X");
+  add_number(command, "pz", request.pz, "SI noise power P_Z (Y = X + Z)");
+  add_number(command, "si_correlation", request.si_correlation,
+             "SI as correlation rho_c in (0,1): P_Z = P_X (1 - rho_c^2)/rho_c^2");
+}
+
+void add_representative_option(CLI::App& command, Representative& representative) {
+  add_choice<Representative>(command, "representative", representative,
+                             "cell representative: lattice (t_k = k Delta, the paper's formula) or "
+                             "centroid (Gaussian centroid, the authors' code)")
+      ->default_str(to_string(representative));
+}
+
+void add_coefficient_options(CLI::App& command, api::CoefficientRequest& request) {
+  add_number(command, "alpha", request.alpha,
+             "given modulo coefficient alpha (with --beta, --delta; optimized if none)");
+  add_number(command, "beta", request.beta, "given modulo coefficient beta");
+  add_number(command, "delta", request.delta, "given cell width Delta");
+  add_representative_option(command, request.representative);
+  command.add_flag("--normalize", request.normalize,
+                   "rescale the given (alpha, beta) to unit power E[A^2] = 1");
+}
+
+void add_control_options(CLI::App& command, api::ControlRequest& request) {
+  add_number(command, "lambda", request.lambda, "plant gain lambda");
+  add_number(command, "sigma_w2", request.sigma_w2, "process noise variance sigma_W^2");
+  add_number(command, "sigma_z2", request.sigma_z2,
+             "SI sensor noise variance sigma_Z^2 (the paper's text; the SI ratio moves with P)");
+  add_number(command, "si_correlation", request.si_correlation,
+             "SI as a fixed correlation rho_c with the normalized innovation (the authors' code, "
+             "the paper's Figs. 3-5; 0.9 unless --sigma-z2 is given)")
+      ->default_str("0.9");
+  add_number(command, "snr_db", request.snr_db, "channel SNR in dB");
+  add_number(command, "q", request.q, "state cost weight q >= 0");
+  add_number(command, "r", request.r, "control cost weight r > 0");
+}
+
+}  // namespace modjscc::cli
