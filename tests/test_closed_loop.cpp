@@ -2,7 +2,8 @@
 // the expected running cost against optimize::horizon_costs, Schemes 1, 2 and 4 (linear code)
 // within Monte Carlo error of their exact expected costs, Scheme 3 through its linear limit equal
 // to Scheme 2 draw for draw, Theorem 1's approximation for the paper's encoder, determinism over
-// threads and calls, Schemes 4-5 at Fig. 5 (finite, two-sided cheapest), and bad options. The fast
+// threads and calls, Schemes 4-5 at Fig. 5 (finite, two-sided cheapest), the scheme traits, and
+// bad options with the parameter errors that name them. The fast
 // build (default) runs four plant setups; the slow one (MODJSCC_SLOW_TESTS) seven, with four times
 // the runs.
 
@@ -18,6 +19,7 @@
 
 #include "modjscc/core/control_cost.hpp"
 #include "modjscc/core/encoder.hpp"
+#include "modjscc/core/invalid_parameter.hpp"
 #include "modjscc/core/riccati.hpp"
 #include "modjscc/optimize/horizon.hpp"
 #include "modjscc/simulate/closed_loop.hpp"
@@ -419,6 +421,99 @@ TEST(ClosedLoop, Fig5UncertainAndTrackingSchemesRunAndTheTwoSidedSensorIsCheapes
     EXPECT_LT(uncertain_linear.channel_power, 1.0);
     EXPECT_LT(uncertain_modulo.channel_power, 1.0);
   }
+}
+
+TEST(ClosedLoop, SchemeTraitsSayWhatEachSchemeRunsAndReads) {
+  using modjscc::simulate::scheme_traits;
+  using modjscc::simulate::SchemeTraits;
+  struct Row {
+    Scheme scheme;
+    SensorCode code;  // asked for
+    SensorCode runs;  // what the sensor runs
+    bool innovation, uses_code, modulo, scaling, reference, reference_range, mse, prior,
+        posterior_variance;
+  };
+  const SensorCode M = SensorCode::modulo, L = SensorCode::linear, T = SensorCode::two_sided;
+  const std::vector<Row> rows{
+      // Schemes 1-3 fix their code whatever is asked.
+      {Scheme::two_sided, M, T, true, false, false, false, false, false, false, false, false},
+      {Scheme::linear, T, L, true, false, false, false, false, false, false, false, false},
+      {Scheme::modulo, L, M, true, false, true, false, false, false, true, false, false},
+      {Scheme::uncertain, L, L, false, true, false, true, false, false, false, true, false},
+      {Scheme::uncertain, M, M, false, true, true, true, false, false, false, true, true},
+      {Scheme::tracking, T, T, true, true, false, false, true, false, false, false, false},
+      {Scheme::tracking, L, L, false, true, false, true, true, true, false, true, false},
+      {Scheme::tracking, M, M, false, true, true, true, true, true, false, true, true},
+  };
+  for (const Row& row : rows) {
+    SCOPED_TRACE(modjscc::simulate::to_string(row.scheme) + " code " +
+                 std::to_string(static_cast<int>(row.code)));
+    const SchemeTraits traits = scheme_traits(row.scheme, row.code);
+    EXPECT_EQ(traits.code, row.runs);
+    EXPECT_EQ(traits.sends_innovation, row.innovation);
+    EXPECT_EQ(traits.uses_code, row.uses_code);
+    EXPECT_EQ(traits.uses_modulo_code, row.modulo);
+    EXPECT_EQ(traits.uses_scaling, row.scaling);
+    EXPECT_EQ(traits.uses_reference, row.reference);
+    EXPECT_EQ(traits.uses_reference_range, row.reference_range);
+    EXPECT_EQ(traits.uses_mse_update, row.mse);
+    EXPECT_EQ(traits.uses_decoder_prior, row.prior);
+    EXPECT_EQ(traits.filters_with_posterior_variance, row.posterior_variance);
+    SimulationOptions o = options_for(row.scheme, 2, 1);
+    o.code = row.code;
+    EXPECT_EQ(scheme_traits(o).code, row.runs);
+  }
+}
+
+// The parameters a parameter_error of type Error thrown by `call` names.
+template <class Error, class Call>
+std::vector<std::string> names_thrown(Call&& call) {
+  try {
+    call();
+  } catch (const Error& error) {
+    return error.names();
+  } catch (const std::exception& error) {
+    ADD_FAILURE() << "another error: " << error.what();
+    return {};
+  }
+  ADD_FAILURE() << "nothing thrown";
+  return {};
+}
+
+TEST(ClosedLoop, BadOptionsRaiseTheParameterErrorThatNamesThem) {
+  const SiModel si = SiModel::correlation(0.9);
+  using Names = std::vector<std::string>;
+  const Names coefficients{"alpha", "beta", "delta"};
+  for (Scheme scheme : {Scheme::modulo, Scheme::uncertain, Scheme::tracking}) {
+    const SimulationOptions o = options_for(scheme, 16, 10);  // the modulo code, no encoder
+    EXPECT_EQ(names_thrown<modjscc::missing_parameter>([&] { simulate_closed_loop(fig3, si, o); }),
+              coefficients);
+  }
+  SimulationOptions o = options_for(Scheme::uncertain, 16, 10);
+  o.code = SensorCode::two_sided;
+  const Names both{"encoder", "scheme"};
+  EXPECT_EQ(
+      names_thrown<modjscc::conflicting_parameters>([&] { modjscc::simulate::scheme_traits(o); }),
+      both);
+  EXPECT_EQ(
+      names_thrown<modjscc::conflicting_parameters>([&] { simulate_closed_loop(fig3, si, o); }),
+      both);
+  auto invalid = [&](const SimulationOptions& bad) {
+    return names_thrown<modjscc::invalid_parameter>([&] { simulate_closed_loop(fig3, si, bad); });
+  };
+  o = options_for(Scheme::linear, 1, 10);
+  EXPECT_EQ(invalid(o), Names{"runs"});
+  o = options_for(Scheme::linear, 16, 100001);
+  EXPECT_EQ(invalid(o), Names{"horizon"});
+  o = options_for(Scheme::linear, 16, 10);
+  o.gain_range = {2.0, 1.0};
+  EXPECT_EQ(invalid(o), Names{"gain_range"});
+  o.gain_range = {1.0, 2.0};
+  o.reference_range = {std::numeric_limits<double>::infinity(), 2.0};
+  EXPECT_EQ(invalid(o), Names{"reference_range"});
+  o.reference_range = {1.0, 2.0};
+  o.reference = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_EQ(invalid(o), Names{"reference"});
 }
 
 TEST(ClosedLoop, RejectsBadOptions) {

@@ -58,17 +58,19 @@ struct SimulationCheckpoint {
   double power_total = 0;             ///< sum over those runs of their mean channel power
 };
 
-/// What to simulate beyond the plant, cost and SI model.
+/// What to simulate beyond the plant, cost and SI model. Every scheme reads scheme, runs,
+/// horizon, seed, progress, checkpoint and resume; which of the other fields a scheme reads,
+/// scheme_traits() says (a field it does not read is ignored, but still validated).
 struct SimulationOptions {
   Scheme scheme = Scheme::modulo;
-  SensorCode code = SensorCode::modulo;       ///< Schemes 4-5
-  std::optional<ModuloEncoder> encoder;       ///< required for Scheme 3 and the modulo code
-  Scaling scaling = Scaling::worst_case;      ///< Schemes 4-5
-  FactorRange gain_range{1.0 / 3, 3.0};       ///< L_t in [low L_t, high L_t] (Schemes 4-5)
-  double reference = 10;                      ///< R_t (Scheme 5)
-  FactorRange reference_range{1.0 / 3, 3.0};  ///< R_t in [low R_t, high R_t] (Scheme 5)
-  MseUpdate mse_update = MseUpdate::sdr;      ///< Scheme 3
-  DecoderPrior decoder_prior = DecoderPrior::prediction;  ///< Schemes 4-5
+  SensorCode code = SensorCode::modulo;       ///< Schemes 4-5 (SchemeTraits::uses_code)
+  std::optional<ModuloEncoder> encoder;       ///< required where SchemeTraits::uses_modulo_code
+  Scaling scaling = Scaling::worst_case;      ///< SchemeTraits::uses_scaling
+  FactorRange gain_range{1.0 / 3, 3.0};       ///< L_t in [low L_t, high L_t] (uses_scaling)
+  double reference = 10;                      ///< R_t (SchemeTraits::uses_reference)
+  FactorRange reference_range{1.0 / 3, 3.0};  ///< R_t in [low R_t, high R_t] (uses_reference_range)
+  MseUpdate mse_update = MseUpdate::sdr;      ///< Scheme 3 (SchemeTraits::uses_mse_update)
+  DecoderPrior decoder_prior = DecoderPrior::prediction;  ///< SchemeTraits::uses_decoder_prior
   int runs = 1024;                                        ///< R in [2, 2^24]
   int horizon = 100;                                      ///< T in [1, 100000]
   std::uint64_t seed = 1;
@@ -79,6 +81,54 @@ struct SimulationOptions {
   /// Continue from a checkpoint of the same job (invalid_parameter if it does not fit).
   std::optional<SimulationCheckpoint> resume;
 };
+
+/// What a scheme's sensor and controller do, and so which options a run reads: the one answer
+/// to these questions, for the simulator and for every face that builds its options. Besides
+/// scheme, runs, horizon, seed and the callbacks, each scheme reads:
+/// - two_sided (Scheme 1): nothing else; the two-sided code, sending the innovation.
+/// - linear (Scheme 2): nothing else; the linear code, sending the innovation.
+/// - modulo (Scheme 3): encoder and mse_update; the modulo code, sending the innovation.
+/// - uncertain (Scheme 4): code (modulo or linear; two_sided is refused), scaling, gain_range,
+///   decoder_prior, and with the modulo code encoder; the sensor sends the state.
+/// - tracking (Scheme 5): code and reference; with the two-sided code (the benchmark, sending
+///   the innovation) nothing else; with the modulo or linear code (sending the state) also
+///   scaling, gain_range, reference_range, decoder_prior, and with the modulo code encoder.
+struct SchemeTraits {
+  /// The code the sensor runs: Scheme 1 two_sided, Scheme 2 linear, Scheme 3 modulo, Schemes
+  /// 4-5 the options' code.
+  SensorCode code = SensorCode::modulo;
+  /// The sensor knows the controller's prediction Xhat_{t|t-1} and sends the prediction error
+  /// at the power P_{t|t-1} (Schemes 1-3, and Scheme 5's two-sided benchmark, which also sees
+  /// the SI). Otherwise (Schemes 4-5 with the linear or modulo code) it sends the state X_t at
+  /// the power P_{X_t} of its own power recursion.
+  bool sends_innovation = true;
+  /// Reads SimulationOptions::code: Schemes 4-5 (Schemes 1-3 fix their code).
+  bool uses_code = false;
+  /// code == modulo: reads SimulationOptions::encoder, which must then be given.
+  bool uses_modulo_code = false;
+  /// The sensor's power recursion (!sends_innovation): reads SimulationOptions::scaling and
+  /// SimulationOptions::gain_range.
+  bool uses_scaling = false;
+  /// Scheme 5: reads SimulationOptions::reference, the R_t the plant tracks.
+  bool uses_reference = false;
+  /// Scheme 5's power recursion (uses_reference and uses_scaling): reads
+  /// SimulationOptions::reference_range.
+  bool uses_reference_range = false;
+  /// Scheme 3: reads SimulationOptions::mse_update.
+  bool uses_mse_update = false;
+  /// A decoder with a prior of the state (!sends_innovation): reads
+  /// SimulationOptions::decoder_prior.
+  bool uses_decoder_prior = false;
+  /// The controller's P_{t|t} is its decoder's exact posterior variance (the modulo code sending
+  /// the state, Schemes 4-5), not the shared recursion's P_{t|t-1}/SDR.
+  bool filters_with_posterior_variance = false;
+};
+
+/// The traits of `scheme` with sensor code `code` (which only Schemes 4-5 read). Throws
+/// conflicting_parameters naming "encoder" and "scheme" for the two-sided code with Scheme 4.
+SchemeTraits scheme_traits(Scheme scheme, SensorCode code);
+/// The traits of the options' scheme and code.
+SchemeTraits scheme_traits(const SimulationOptions& options);
 
 /// Jbar_t for t = 1..T over the runs: the running average of the stage costs q X_t^2 + r U_t^2
 /// (Scheme 5: the state part q (X_t - R_t)^2, as the paper's Fig. 5 plots), the terminal cost
@@ -91,8 +141,10 @@ struct SimulationResult {
   std::string prediction;              ///< what predicted_cost is, or why there is none
 };
 
-/// Runs the simulation in parallel over runs (OpenMP). Throws invalid_parameter for bad options
-/// (ranges inverted or not positive, runs or horizon out of range, a missing encoder).
+/// Runs the simulation in parallel over runs (OpenMP). Throws invalid_parameter for an option
+/// out of its range (runs, horizon, a range not 0 < low <= high, a reference not finite, a
+/// resume that does not fit), missing_parameter naming alpha, beta and delta for the modulo code
+/// without an encoder, and conflicting_parameters as scheme_traits() does.
 SimulationResult simulate_closed_loop(const ControlSetup& setup, const SiModel& si,
                                       const SimulationOptions& options);
 
