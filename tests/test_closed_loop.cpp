@@ -160,9 +160,20 @@ TEST(ExpectedRunningCost, AtTheHorizonIsTheHorizonCostOfOptimize) {
 }
 
 TEST(ExpectedRunningCost, RejectsMismatchedLengths) {
-  EXPECT_THROW(modjscc::simulate::expected_running_cost(fig3, {}, {}, {}), std::invalid_argument);
-  EXPECT_THROW(modjscc::simulate::expected_running_cost(fig3, {1.0, 1.0}, {1.0}, {0.5, 0.5}),
-               std::invalid_argument);
+  // A programming error, not bad input: std::logic_error, and not the faces' invalid_argument.
+  auto expect_logic_error = [](const std::vector<double>& gains,
+                               const std::vector<double>& predicted,
+                               const std::vector<double>& filtered) {
+    try {
+      modjscc::simulate::expected_running_cost(fig3, gains, predicted, filtered);
+      ADD_FAILURE() << "nothing thrown";
+    } catch (const std::invalid_argument& error) {
+      ADD_FAILURE() << "an invalid_argument: " << error.what();
+    } catch (const std::logic_error&) {
+    }
+  };
+  expect_logic_error({}, {}, {});
+  expect_logic_error({1.0, 1.0}, {1.0}, {0.5, 0.5});
 }
 
 // |simulated - predicted| at t = T in standard errors, and the unit channel power: A_t is

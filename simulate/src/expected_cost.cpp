@@ -9,8 +9,9 @@ std::vector<double> expected_running_cost(const ControlSetup& setup,
                                           const std::vector<double>& predicted,
                                           const std::vector<double>& filtered) {
   const std::size_t horizon = gains.size();
+  // The caller's mistake, not bad input: no parameter_error, which the faces report as the user's.
   if (horizon == 0 || predicted.size() != horizon || filtered.size() != horizon)
-    throw std::invalid_argument(
+    throw std::logic_error(
         "expected_running_cost: gains, predicted and filtered must have "
         "the same non-zero length");
   const double lambda = setup.lambda(), q = setup.q(), r = setup.r();
