@@ -14,61 +14,41 @@ namespace {
 using simulate::Scheme;
 using simulate::SensorCode;
 
-bool has_uncertain_sensor(Scheme scheme) {
-  return scheme == Scheme::uncertain || scheme == Scheme::tracking;
+// " --scheme tracking with --encoder two-sided": what a refused option does not apply to.
+std::string scheme_words(const SimulateRequest& r, const simulate::SchemeTraits& traits) {
+  std::string words = parameter_name("scheme") + " " + choice_name(*r.scheme);
+  if (traits.uses_code) words += " with " + parameter_name("encoder") + " " + choice_name(traits.code);
+  return words;
 }
 
-// The code the sensor sends, the request's defaults filled in.
-SensorCode sensor_code(const SimulateRequest& r) {
-  switch (*r.scheme) {
-    case Scheme::two_sided:
-      return SensorCode::two_sided;
-    case Scheme::linear:
-      return SensorCode::linear;
-    case Scheme::modulo:
-      return SensorCode::modulo;
-    default:
-      return r.encoder.value_or(SensorCode::modulo);
-  }
-}
-
-// Refuses `given` when the scheme does not read it: "--mse-update applies to ... only".
+// Refuses `given` when the scheme does not read it, rather than dropping it silently.
 template <class T>
-void require_unused(const std::optional<T>& given, const char* name, bool read,
-                    const SimulateRequest& r, const std::string& who_reads_it) {
-  if (!given || read) return;
-  std::string code;
-  if (has_uncertain_sensor(*r.scheme))
-    code = " with " + parameter_name("encoder") + " " + choice_name(sensor_code(r));
-  throw conflicting_parameters(parameter_name(name) + " applies to " + who_reads_it + ", not to " +
-                               parameter_name("scheme") + " " + choice_name(*r.scheme) + code);
+void require_read(const std::optional<T>& given, const char* name, bool read,
+                  const SimulateRequest& r, const simulate::SchemeTraits& traits) {
+  if (given && !read)
+    throw conflicting_parameters(parameter_name(name) + " is not read by " +
+                                 scheme_words(r, traits));
 }
 
 void require_read_options(const SimulateRequest& r) {
-  const bool uncertain = has_uncertain_sensor(*r.scheme);
-  const bool scaled = uncertain && sensor_code(r) != SensorCode::two_sided;
   if (r.encoder == SensorCode::two_sided && *r.scheme != Scheme::tracking)
     throw conflicting_parameters(parameter_name("encoder") +
                                  " two-sided is the tracking benchmark; for regulation use " +
                                  parameter_name("scheme") + " two-sided");
-  require_unused(r.encoder, "encoder", uncertain, r, "schemes uncertain and tracking");
-  const std::string uncertain_codes =
-      "schemes uncertain and tracking with the modulo or linear code";
-  require_unused(r.scaling, "scaling", scaled, r, uncertain_codes);
-  require_unused(r.l_range, "l_range", scaled, r, uncertain_codes);
-  require_unused(r.decoder_prior, "decoder_prior", scaled, r, uncertain_codes);
-  require_unused(r.reference, "reference", *r.scheme == Scheme::tracking, r, "scheme tracking");
-  require_unused(r.r_range, "r_range", scaled && *r.scheme == Scheme::tracking, r,
-                 "scheme tracking with the modulo or linear code");
-  require_unused(r.mse_update, "mse_update", *r.scheme == Scheme::modulo, r, "scheme modulo");
-  if (r.coefficients.given() && sensor_code(r) != SensorCode::modulo)
-    throw conflicting_parameters(
-        parameter_name("alpha") + ", " + parameter_name("beta") + " and " +
-        parameter_name("delta") + " set the modulo code, which " + parameter_name("scheme") + " " +
-        choice_name(*r.scheme) +
-        (uncertain ? " with " + parameter_name("encoder") + " " + choice_name(sensor_code(r))
-                   : std::string()) +
-        " does not use");
+  const simulate::SchemeTraits traits =
+      simulate::scheme_traits(*r.scheme, r.encoder.value_or(SensorCode::modulo));
+  require_read(r.encoder, "encoder", traits.uses_code, r, traits);
+  require_read(r.scaling, "scaling", traits.uses_scaling, r, traits);
+  require_read(r.l_range, "l_range", traits.uses_scaling, r, traits);
+  require_read(r.decoder_prior, "decoder_prior", traits.uses_decoder_prior, r, traits);
+  require_read(r.reference, "reference", traits.uses_reference, r, traits);
+  require_read(r.r_range, "r_range", traits.uses_reference_range, r, traits);
+  require_read(r.mse_update, "mse_update", traits.uses_mse_update, r, traits);
+  if (r.coefficients.given() && !traits.uses_modulo_code)
+    throw conflicting_parameters(parameter_name("alpha") + ", " + parameter_name("beta") +
+                                 " and " + parameter_name("delta") +
+                                 " set the modulo code, which " + scheme_words(r, traits) +
+                                 " does not use");
 }
 
 void require_range(const std::optional<simulate::FactorRange>& range, const char* name) {
@@ -101,11 +81,6 @@ void SimulateRequest::validate() const {
   require_in_range("horizon", horizon, 1, 100000);
 }
 
-bool uses_modulo_code(const simulate::SimulationOptions& options) {
-  return options.scheme == Scheme::modulo ||
-         (has_uncertain_sensor(options.scheme) && options.code == SensorCode::modulo);
-}
-
 ModuloEncoder optimal_encoder(const ControlSetup& setup, const SiModel& si,
                               Representative representative) {
   optimize::EncoderSearchOptions search;
@@ -129,7 +104,7 @@ SimulationPlan plan_simulation(const SimulateRequest& request) {
   o.horizon = static_cast<int>(request.horizon);
   o.seed = request.seed;
   o.encoder = request.coefficients.encoder();
-  if (!o.encoder && uses_modulo_code(o))
+  if (!o.encoder && simulate::scheme_traits(o).uses_modulo_code)
     o.encoder = optimal_encoder(plan.setup, plan.si, request.coefficients.representative);
   return plan;
 }
@@ -142,7 +117,7 @@ std::string describe(const SimulationPlan& plan) {
   out << "scheme " << to_string(options.scheme) << " | lambda = " << setup.lambda()
       << ", sigma_W^2 = " << setup.sigma_w2() << ", SNR = " << to_db(setup.snr())
       << " dB, q = " << setup.q() << ", r = " << setup.r() << ", " << plan.si.describe();
-  if (has_uncertain_sensor(options.scheme)) {
+  if (simulate::scheme_traits(options).uses_code) {
     out << " | code " << choice_name(options.code) << ", "
         << (options.scaling == simulate::Scaling::worst_case ? "worst-case" : "randomized")
         << " scaling, L_t in [" << options.gain_range.low << ", " << options.gain_range.high

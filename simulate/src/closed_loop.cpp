@@ -169,15 +169,6 @@ std::string to_string(Scheme scheme) {
   return "";
 }
 
-Scheme parse_scheme(const std::string& text) {
-  for (Scheme scheme :
-       {Scheme::two_sided, Scheme::linear, Scheme::modulo, Scheme::uncertain, Scheme::tracking})
-    if (text == to_string(scheme)) return scheme;
-  throw std::invalid_argument("scheme = '" + text +
-                              "' is not one of the valid values {two-sided, linear, modulo, "
-                              "uncertain, tracking}");
-}
-
 SimulationResult simulate_closed_loop(const ControlSetup& setup, const SiModel& si,
                                       const SimulationOptions& options) {
   validate(options);

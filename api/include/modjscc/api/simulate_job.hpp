@@ -45,9 +45,6 @@ struct SimulationPlan {
 /// Validates the request and resolves it (this optimizes the coefficients when needed).
 SimulationPlan plan_simulation(const SimulateRequest& request);
 
-/// True when the plan's sensor sends the modulo code (so it has coefficients).
-bool uses_modulo_code(const simulate::SimulationOptions& options);
-
 /// The steady-state optimum of the modulo code for a setup: what a simulation uses when no
 /// coefficients are given.
 ModuloEncoder optimal_encoder(const ControlSetup& setup, const SiModel& si,

@@ -48,7 +48,6 @@ enum class DecoderPrior {
 
 /// "two-sided", "linear", "modulo", "uncertain" or "tracking".
 std::string to_string(Scheme scheme);
-Scheme parse_scheme(const std::string& text);  ///< throws std::invalid_argument naming "scheme"
 
 /// The accumulated state after whole blocks of runs: enough to continue a killed job to the
 /// same bytes (runs are summed in run order, so where the job stopped does not matter).
