@@ -1,5 +1,7 @@
 #include "modjscc/quadrature/sdr.hpp"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -60,7 +62,8 @@ struct CellTerms {
 
 class DistortionIntegrand {
  public:
-  DistortionIntegrand(const ModuloEncoder& encoder, double s2, double sigma2) {
+  DistortionIntegrand(const ModuloEncoder& encoder, double s2, double sigma2)
+      : scratch_(static_cast<std::size_t>(omp_get_max_threads())) {
     const double beta = encoder.beta();
     spread_ = sigma2 + beta * beta * s2;
     const double tau2 = s2 * sigma2 / spread_;
@@ -133,9 +136,11 @@ class DistortionIntegrand {
   }
 
   /// The integrand at e: within-cell variance plus the spread of the cell means (an inner
-  /// integral over d, with its error).
+  /// integral over d, with its error). Safe to call from the threads of one OpenMP team: each
+  /// works in its own scratch space.
   Sample operator()(double e) const {
-    thread_local std::vector<detail::CellComponent> components;
+    Scratch& scratch = scratch_[static_cast<std::size_t>(omp_get_thread_num())];
+    std::vector<detail::CellComponent>& components = scratch.components;
     components.clear();
     double within = 0.0;
     for (const auto& cell : cells_) {
@@ -148,14 +153,23 @@ class DistortionIntegrand {
       within += std::exp(log_weight) * variance_ * t.variance;
       components.push_back({cell.offset, log_weight, m + sd_ * t.mean});
     }
-    const Sample between = detail::cell_confusion(components, spread_, within, inner_);
+    const Sample between =
+        detail::cell_confusion(components, spread_, within, inner_, scratch.confusion);
     return {within + between.value, between.error};
   }
 
  private:
+  // The buffers of one thread, on cache lines of their own: a team of at most
+  // omp_get_max_threads() threads (no num_threads clause) evaluates the integrand.
+  struct alignas(64) Scratch {
+    std::vector<detail::CellComponent> components;
+    detail::ConfusionScratch confusion;
+  };
+
   std::vector<CellTerms> cells_;
   double spread_, kappa_, gain_, variance_, sd_;
   detail::ConfusionOptions inner_;
+  mutable std::vector<Scratch> scratch_;  // one per thread; no state, only capacity
 };
 
 // sum over panels of an 8-point Gauss-Legendre rule, nodes evaluated in parallel and summed
