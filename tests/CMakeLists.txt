@@ -23,6 +23,8 @@ modjscc_add_test(test_posterior fast SOURCES test_posterior.cpp)
 modjscc_add_test(test_sdr_identities fast SOURCES test_sdr_identities.cpp)
 modjscc_add_test(test_kochman_zamir fast SOURCES test_kochman_zamir.cpp)
 modjscc_add_test(test_logistic_normal fast SOURCES test_logistic_normal.cpp)
+modjscc_add_test(test_integrators fast SOURCES test_integrators.cpp)
+modjscc_add_test(test_cell_confusion fast SOURCES test_cell_confusion.cpp)
 modjscc_add_test(test_control_cost fast SOURCES test_control_cost.cpp)
 modjscc_add_test(test_codecs fast SOURCES test_codecs.cpp)
 # One source, two executables: the fast build runs a subset (a handful of reference points,
