@@ -2,7 +2,9 @@
 # Debian's /usr/bin/python3, the interpreter python3-numpy serves) and adds this folder when
 # MODJSCC_BUILD_PYTHON is on. Use it from the build tree with
 #   PYTHONPATH=build/python /usr/bin/python3 -c "import modjscc; help(modjscc)"
-pybind11_add_module(modjscc_python MODULE src/module.cpp)
+pybind11_add_module(modjscc_python MODULE src/module.cpp src/arguments.cpp src/reports.cpp
+                    src/exceptions.cpp src/sdr_bindings.cpp src/table_bindings.cpp
+                    src/posterior_bindings.cpp src/control_bindings.cpp src/codec_bindings.cpp)
 set_target_properties(modjscc_python PROPERTIES OUTPUT_NAME modjscc)
 target_link_libraries(modjscc_python PRIVATE modjscc::modjscc)
 target_compile_definitions(modjscc_python PRIVATE MODJSCC_VERSION="${PROJECT_VERSION}")

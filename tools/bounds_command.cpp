@@ -25,8 +25,8 @@ std::string summary(const api::BoundsReport& b) {
       << "  plant           lambda = " << s.lambda() << ", sigma_W^2 = " << s.sigma_w2()
       << ", SNR = " << to_db(s.snr()) << " dB, q = " << s.q() << ", r = " << s.r() << "\n"
       << "  SI              " << b.si.describe()
-      << (b.si.fixed_ratio() ? " (fixed SI ratio, the authors' code)"
-                             : " (sensor noise: the SI ratio moves with P)")
+      << (b.si.is_correlation_model() ? " (fixed SI ratio, the authors' code)"
+                                      : " (sensor noise: the SI ratio moves with P)")
       << "\n"
       << "  Riccati         S = " << b.riccati.S << ", L = " << b.riccati.L << "\n\n";
   char line[200];

@@ -45,4 +45,20 @@ HorizonReport run_horizon(const HorizonRequest& request) {
           title.str()};
 }
 
+Json to_json(const HorizonReport& report) {
+  std::vector<long> horizons(report.costs.linear.size());
+  for (std::size_t t = 0; t < horizons.size(); ++t) horizons[t] = static_cast<long>(t + 1);
+  auto level = [](const std::optional<SteadyState>& s) {
+    return s ? Json(s->cost) : Json(nullptr);
+  };
+  return {{"T", horizons},
+          {"two_sided_cost", report.costs.two_sided},
+          {"linear_cost", report.costs.linear},
+          {"modulo_cost", report.costs.modulo},
+          {"two_sided_steady_cost", level(report.two_sided)},
+          {"linear_steady_cost", level(report.linear)},
+          {"si_model", report.si.describe()},
+          {"description", report.description}};
+}
+
 }  // namespace modjscc::api

@@ -44,12 +44,17 @@ double si_noise_power(double px, const std::optional<double>& pz,
   return noise;
 }
 
+double channel_snr(const std::optional<double>& snr_db, const std::optional<double>& snr) {
+  require_one_of(snr_db, "snr_db", snr, "snr", "the SNR");
+  if (snr_db) return snr_from_db(*snr_db);
+  if (!(*snr >= 1e-30 && *snr <= 1e30)) throw invalid_parameter("snr", *snr, "[1e-30, 1e30]");
+  return *snr;
+}
+
 void SettingRequest::validate() const {
   require_one_of(snr_db, "snr_db", snr, "snr", "the SNR");
   require_one_of(pz, "pz", si_correlation, "si_correlation", "the SI quality");
-  if (snr_db) snr_from_db(*snr_db);
-  if (snr && !(*snr >= 1e-30 && *snr <= 1e30))
-    throw invalid_parameter("snr", *snr, "[1e-30, 1e30]");
+  channel_snr(snr_db, snr);
   require_positive("px", px);
   const double noise = si_noise_power(px, pz, si_correlation);
   if (!std::isfinite(noise / px) || !(noise / px > 0))
@@ -59,7 +64,7 @@ void SettingRequest::validate() const {
 
 Setting SettingRequest::setting() const {
   validate();
-  return Setting(px, si_noise_power(px, pz, si_correlation), snr ? *snr : snr_from_db(*snr_db));
+  return Setting(px, si_noise_power(px, pz, si_correlation), channel_snr(snr_db, snr));
 }
 
 void CoefficientRequest::validate() const {

@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "modjscc/api/choices.hpp"
+#include "modjscc/api/text_input.hpp"
 #include "modjscc/core/invalid_parameter.hpp"
 #include "modjscc/optimize/steady_state.hpp"
 #include "modjscc/quadrature/power.hpp"
@@ -17,7 +18,8 @@ using simulate::SensorCode;
 // " --scheme tracking with --encoder two-sided": what a refused option does not apply to.
 std::string scheme_words(const SimulateRequest& r, const simulate::SchemeTraits& traits) {
   std::string words = parameter_name("scheme") + " " + choice_name(*r.scheme);
-  if (traits.uses_code) words += " with " + parameter_name("encoder") + " " + choice_name(traits.code);
+  if (traits.uses_code)
+    words += " with " + parameter_name("encoder") + " " + choice_name(traits.code);
   return words;
 }
 
@@ -45,20 +47,9 @@ void require_read_options(const SimulateRequest& r) {
   require_read(r.r_range, "r_range", traits.uses_reference_range, r, traits);
   require_read(r.mse_update, "mse_update", traits.uses_mse_update, r, traits);
   if (r.coefficients.given() && !traits.uses_modulo_code)
-    throw conflicting_parameters(parameter_name("alpha") + ", " + parameter_name("beta") +
-                                 " and " + parameter_name("delta") +
-                                 " set the modulo code, which " + scheme_words(r, traits) +
-                                 " does not use");
-}
-
-void require_range(const std::optional<simulate::FactorRange>& range, const char* name) {
-  if (!range) return;
-  if (!(range->low > 0 && std::isfinite(range->low)))
-    throw invalid_parameter(name, range->low, "(0, inf) for LOW");
-  if (!std::isfinite(range->high)) throw invalid_parameter(name, range->high, "finite for HIGH");
-  if (!(range->low <= range->high))
-    throw invalid_parameter(name, range->high,
-                            "[" + format_number(range->low) + ", inf) for HIGH: HIGH >= LOW");
+    throw conflicting_parameters(parameter_name("alpha") + ", " + parameter_name("beta") + " and " +
+                                 parameter_name("delta") + " set the modulo code, which " +
+                                 scheme_words(r, traits) + " does not use");
 }
 
 std::string number17(double value) {
@@ -74,8 +65,8 @@ void SimulateRequest::validate() const {
   control.validate();
   coefficients.validate();
   require_read_options(*this);
-  require_range(l_range, "l_range");
-  require_range(r_range, "r_range");
+  if (l_range) require_factor_range("l_range", *l_range);
+  if (r_range) require_factor_range("r_range", *r_range);
   if (reference) require_finite("reference", *reference);
   require_in_range("runs", runs, 2, 1L << 24);
   require_in_range("horizon", horizon, 1, 100000);
@@ -154,7 +145,7 @@ std::string signature(const SimulationPlan& plan) {
                        plan.si.parameter(), o.gain_range.low, o.gain_range.high, o.reference,
                        o.reference_range.low, o.reference_range.high})
     text += " " + number17(value);
-  text += plan.si.fixed_ratio() ? " correlation" : " sensor-noise";
+  text += plan.si.is_correlation_model() ? " correlation" : " sensor-noise";
   if (o.encoder)
     text += " encoder " + number17(o.encoder->alpha()) + " " + number17(o.encoder->beta()) + " " +
             number17(o.encoder->delta()) + " " + to_string(o.encoder->representative());

@@ -84,22 +84,37 @@ std::uint64_t parse_unsigned(const std::string& field, const std::string& text) 
   return value;
 }
 
-simulate::FactorRange parse_factor_range(const std::string& field, const std::string& text) {
-  const auto parts = split_fields(text);
+namespace {
+
+// The checks of a range, naming it as the user gave it (`shown`: its text or its numbers).
+void check_factor_range(const std::string& field, const std::string& shown,
+                        const simulate::FactorRange& range) {
   const std::string expected = "LOW,HIGH with 0 < LOW <= HIGH, each a number or a fraction";
-  if (parts.size() != 2) throw invalid_parameter(field, text, expected, "is not " + expected);
-  const simulate::FactorRange range{parse_factor(parts[0]), parse_factor(parts[1])};
   if (!std::isfinite(range.low) || !std::isfinite(range.high))
-    throw invalid_parameter(field, text, expected,
+    throw invalid_parameter(field, shown, expected,
                             "is not LOW,HIGH with finite numbers, e.g. 1/3,3");
   if (!(range.low > 0))
-    throw invalid_parameter(field, text, expected,
+    throw invalid_parameter(field, shown, expected,
                             "has LOW = " + format_number(range.low) + " outside (0, inf)");
   if (!(range.low <= range.high))
-    throw invalid_parameter(field, text, expected,
+    throw invalid_parameter(field, shown, expected,
                             "is inverted (LOW " + format_number(range.low) + " > HIGH " +
                                 format_number(range.high) + ")");
+}
+
+}  // namespace
+
+simulate::FactorRange parse_factor_range(const std::string& field, const std::string& text) {
+  const auto parts = split_fields(text);
+  const simulate::FactorRange range =
+      parts.size() == 2 ? simulate::FactorRange{parse_factor(parts[0]), parse_factor(parts[1])}
+                        : simulate::FactorRange{NAN, NAN};
+  check_factor_range(field, text, range);
   return range;
+}
+
+void require_factor_range(const std::string& field, const simulate::FactorRange& range) {
+  check_factor_range(field, format_number(range.low) + "," + format_number(range.high), range);
 }
 
 std::vector<double> parse_grid(const std::string& field, const std::string& text, double lowest,

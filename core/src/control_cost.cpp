@@ -28,18 +28,18 @@ SiModel SiModel::correlation(double rho_c) {
 }
 
 double SiModel::si_noise_ratio(double prediction_variance) const {
-  return fixed_ratio_ ? si_noise_ratio_from_correlation(parameter_)
-                      : parameter_ / prediction_variance;
+  return correlation_model_ ? si_noise_ratio_from_correlation(parameter_)
+                            : parameter_ / prediction_variance;
 }
 
 double SiModel::noise_power(double prediction_variance) const {
-  return fixed_ratio_ ? si_noise_ratio_from_correlation(parameter_) * prediction_variance
-                      : parameter_;
+  return correlation_model_ ? si_noise_ratio_from_correlation(parameter_) * prediction_variance
+                            : parameter_;
 }
 
 std::string SiModel::describe() const {
-  return fixed_ratio_ ? "SI correlation rho_c = " + format_number(parameter_)
-                      : "SI noise sigma_Z^2 = " + format_number(parameter_);
+  return correlation_model_ ? "SI correlation rho_c = " + format_number(parameter_)
+                            : "SI noise sigma_Z^2 = " + format_number(parameter_);
 }
 
 double steady_state_cost(const ControlSetup& setup, double sdr) {
@@ -67,7 +67,7 @@ SteadyState state_at(const ControlSetup& setup, const SiModel& si, double P, dou
 }
 
 // With a fixed SI ratio the SDR is the same at every step: P = sigma_W^2/(1 - lambda^2/SDR).
-SteadyState fixed_ratio_state(const ControlSetup& setup, const SiModel& si, double sdr) {
+SteadyState correlation_model_state(const ControlSetup& setup, const SiModel& si, double sdr) {
   const double lambda2 = setup.lambda() * setup.lambda();
   steady_state_cost(setup, sdr);  // throws when there is no steady state
   return state_at(setup, si, setup.sigma_w2() / (1 - lambda2 / sdr), sdr);
@@ -77,7 +77,8 @@ SteadyState fixed_ratio_state(const ControlSetup& setup, const SiModel& si, doub
 
 SteadyState two_sided_steady_state(const ControlSetup& setup, const SiModel& si) {
   const double gain = 1 + setup.snr();
-  if (si.fixed_ratio()) return fixed_ratio_state(setup, si, gain * (1 + 1 / si.si_noise_ratio(1)));
+  if (si.is_correlation_model())
+    return correlation_model_state(setup, si, gain * (1 + 1 / si.si_noise_ratio(1)));
   // P = lambda^2 (sigma_Z^2 || P)/(1 + SNR) + sigma_W^2, a quadratic in P.
   const double z = si.parameter(), w = setup.sigma_w2(), lambda2 = setup.lambda() * setup.lambda();
   const double P = positive_root(gain, gain * (z - w) - lambda2 * z, -w * z * gain);
@@ -86,7 +87,8 @@ SteadyState two_sided_steady_state(const ControlSetup& setup, const SiModel& si)
 
 SteadyState linear_steady_state(const ControlSetup& setup, const SiModel& si) {
   const double gain = 1 + setup.snr();
-  if (si.fixed_ratio()) return fixed_ratio_state(setup, si, gain + 1 / si.si_noise_ratio(1));
+  if (si.is_correlation_model())
+    return correlation_model_state(setup, si, gain + 1 / si.si_noise_ratio(1));
   // P = lambda^2 P/(1 + SNR + P/sigma_Z^2) + sigma_W^2, a quadratic in P.
   const double z = si.parameter(), w = setup.sigma_w2(), lambda2 = setup.lambda() * setup.lambda();
   const double P = positive_root(1 / z, gain - lambda2 - w / z, -w * gain);
@@ -96,7 +98,8 @@ SteadyState linear_steady_state(const ControlSetup& setup, const SiModel& si) {
 SteadyState scheme_steady_state(const ControlSetup& setup, const SiModel& si,
                                 const std::function<double(double)>& sdr_of_ratio, double lower,
                                 double upper) {
-  if (si.fixed_ratio()) return fixed_ratio_state(setup, si, sdr_of_ratio(si.si_noise_ratio(1)));
+  if (si.is_correlation_model())
+    return correlation_model_state(setup, si, sdr_of_ratio(si.si_noise_ratio(1)));
   const double lambda2 = setup.lambda() * setup.lambda(), w = setup.sigma_w2();
   // g(P) = P - lambda^2 P/SDR(P) - sigma_W^2: negative at P = sigma_W^2, positive once
   // SDR(P) > lambda^2 P/(P - sigma_W^2).

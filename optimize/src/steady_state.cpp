@@ -25,7 +25,7 @@ ModuloSteadyState modulo_steady_state(const ControlSetup& setup, const SiModel& 
   // The modulo scheme's SDR lies between the linear scheme's and the two-sided bound's at
   // every P, so its fixed point lies between theirs.
   double lower = 0, upper = 0;
-  if (!si.fixed_ratio()) {
+  if (!si.is_correlation_model()) {
     lower = two_sided_steady_state(setup, si).P;
     upper = linear_steady_state(setup, si).P * (1 + 1e-12);
   }
@@ -52,7 +52,7 @@ ModuloSteadyState optimal_modulo_steady_state(const ControlSetup& setup, const S
     return r;
   };
   double P_coefficients = 1.0;  // model (b): the SI ratio does not depend on P
-  if (!si.fixed_ratio()) {
+  if (!si.is_correlation_model()) {
     const double lambda2 = setup.lambda() * setup.lambda(), w = setup.sigma_w2();
     auto g = [&](double P) { return P - lambda2 * P / optimum_at(P).sdr - w; };
     const double lower = two_sided_steady_state(setup, si).P;
@@ -73,10 +73,10 @@ ModuloSteadyState optimal_modulo_steady_state(const ControlSetup& setup, const S
   }
   const auto best = optimum_at(P_coefficients);
   ModuloSteadyState result = modulo_steady_state(setup, si, best.encoder());
-  result.optimized_for_P = si.fixed_ratio() ? result.state.P : P_coefficients;
+  result.optimized_for_P = si.is_correlation_model() ? result.state.P : P_coefficients;
   result.coupling_gap = std::abs(result.optimized_for_P - result.state.P) / result.state.P;
   result.optimizations = optimizations;
-  result.message = si.fixed_ratio()
+  result.message = si.is_correlation_model()
                        ? "coefficients optimized at the fixed SI ratio"
                        : "coefficients optimized at the fixed point they produce (coupled solve)";
   return result;

@@ -20,6 +20,8 @@
 #include <utility>
 #include <vector>
 
+#include "modjscc/core/invalid_parameter.hpp"
+
 namespace modjscc::python {
 
 namespace py = pybind11;
@@ -92,7 +94,7 @@ class Broadcast {
   }
 
   /// True when every argument was a scalar (results are then Python scalars).
-  bool scalar() const { return shape_.empty(); }
+  bool is_scalar() const { return shape_.empty(); }
   std::size_t size() const { return size_; }
   const std::vector<py::ssize_t>& shape() const { return shape_; }
 
@@ -129,7 +131,12 @@ class Broadcast {
           std::memcpy(&values[j], at[j], sizeof(double));
           at[j] += step[j];
         }
-        body(i, static_cast<const double*>(values.data()));
+        try {
+          body(i, static_cast<const double*>(values.data()));
+        } catch (invalid_parameter& error) {  // a value: say which element holds it
+          if (ndim > 0) error.add_context("at index " + index_text(i) + ": ");
+          throw;
+        }
         if (i + 1 == next_check) {
           next_check += check_every;
           py::gil_scoped_acquire acquire;
@@ -183,6 +190,16 @@ class Broadcast {
     throw py::type_error(std::string(name) +
                          " must be a real number or an array-like of real numbers, not " +
                          std::string(py::str(py::type::of(value).attr("__name__"))));
+  }
+
+  // The multi-index of element i (C order) of the broadcast shape, e.g. "(1, 2)".
+  std::string index_text(std::size_t i) const {
+    std::vector<py::ssize_t> index(shape_.size());
+    for (std::size_t d = shape_.size(); d-- > 0;) {
+      index[d] = static_cast<py::ssize_t>(i % static_cast<std::size_t>(shape_[d]));
+      i /= static_cast<std::size_t>(shape_[d]);
+    }
+    return shape_text(index);
   }
 
   static std::string shape_text(const std::vector<py::ssize_t>& shape) {
@@ -263,14 +280,14 @@ class Columns {
   py::object value(const Column& column) const {
     if (column.constant) return column.constant;
     if (column.strings) {
-      if (broadcast_.scalar()) return py::str((*column.strings)[0]);
+      if (broadcast_.is_scalar()) return py::str((*column.strings)[0]);
       py::list items;
       for (const std::string& s : *column.strings) items.append(py::str(s));
       py::module_ numpy = py::module_::import("numpy");
       py::object array = numpy.attr("array")(items, py::arg("dtype") = "str");
       return array.attr("reshape")(py::tuple(py::cast(broadcast_.shape())));
     }
-    if (broadcast_.scalar()) return column.array.attr("item")();
+    if (broadcast_.is_scalar()) return column.array.attr("item")();
     return column.array;
   }
 
@@ -281,7 +298,7 @@ class Columns {
 /// The result array `array`, or its one element as a Python scalar when the input was scalar.
 template <class T>
 py::object result(const Broadcast& broadcast, const py::array_t<T>& array) {
-  if (broadcast.scalar()) return py::cast(*array.data());
+  if (broadcast.is_scalar()) return py::cast(*array.data());
   return array;
 }
 

@@ -16,6 +16,7 @@ import json
 import math
 import os
 import pydoc
+import re
 import shutil
 import subprocess
 import sys
@@ -246,6 +247,121 @@ class CliEquality(unittest.TestCase):
     def test_version_matches_cli(self):
         self.assertEqual(modjscc.__version__, "0.1.0")
         self.assertIn(" " + modjscc.__version__ + " ", run_cli("--version"))
+
+
+# ---------------------------------------------------------------------------------------------
+def cli_flags(kwargs):
+    """The command line of a Python call's keyword arguments: keyword k is the flag --k with
+    dashes (lambda_ is --lambda), True a bare flag, a (low, high) range the text LOW,HIGH, every
+    float in its repr (which both faces read back exactly)."""
+    args = []
+    for key, value in kwargs.items():
+        flag = "--" + key.rstrip("_").replace("_", "-")
+        if value is True:
+            args.append(flag)
+        elif isinstance(value, tuple):
+            args += [flag, ",".join(str(v) for v in value)]
+        else:
+            args += [flag, repr(value) if isinstance(value, float) else str(value)]
+    return args
+
+
+def as_flags(message, keywords):
+    """A Python error message with its keywords spelled as the command line's flags."""
+    for keyword in sorted(set(keywords), key=len, reverse=True):
+        flag = "--" + keyword.rstrip("_").replace("_", "-")
+        message = re.sub(r"(?<![\w-])" + re.escape(keyword) + r"(?![\w-])", flag, message)
+    return message
+
+
+@unittest.skipUnless(CLI, "set MODJSCC_CLI to the modjscc command-line tool")
+class SameRequestSameAnswer(unittest.TestCase):
+    """One request through both faces: the same numbers, and for bad requests the same kind of
+    error with the same message (spelled with flags on the command line, exit status 2)."""
+
+    E = modjscc
+    BAD = [
+        # (job, keyword arguments, the error kind)
+        ("sdr", dict(snr_db=10, pz=0.1, alpha=0, beta=1, delta=-1.0), E.InvalidParameter),
+        ("sdr", dict(snr_db=math.nan, pz=0.1, alpha=0, beta=1, delta=2), E.InvalidParameter),
+        ("sdr", dict(snr_db=10, pz=0.1, alpha=0, beta=1, delta=2, representative="middle"),
+         E.InvalidParameter),
+        ("sdr", dict(snr_db=10, pz=0.1, alpha=0, beta=1, delta=2, relative_tolerance=1e-20),
+         E.InvalidParameter),
+        ("sdr", dict(snr_db=10, pz=0.1, si_correlation=0.9, alpha=0, beta=1, delta=2),
+         E.ConflictingParameters),
+        ("sdr", dict(snr_db=10, snr=3.0, pz=0.1, alpha=0, beta=1, delta=2),
+         E.ConflictingParameters),
+        ("sdr", dict(snr_db=10, pz=0.1, beta=1, delta=2), E.MissingParameter),
+        ("sdr", dict(pz=0.1, alpha=0, beta=1, delta=2), E.MissingParameter),
+        ("sdr", dict(snr_db=10, pz=1, alpha=1, beta=1, delta=1e-9), E.OutsideSupportedRange),
+        ("optimize", dict(snr_db=10, pz=0), E.InvalidParameter),
+        ("optimize", dict(snr_db=400.0, pz=1), E.InvalidParameter),
+        ("optimize", dict(snr_db=10), E.MissingParameter),
+        ("optimize", dict(snr_db=10, si_correlation=1.5), E.InvalidParameter),
+        ("bounds", dict(r=0), E.InvalidParameter),
+        ("bounds", dict(lambda_=math.nan), E.InvalidParameter),
+        ("bounds", dict(sigma_z2=0.1, si_correlation=0.9), E.ConflictingParameters),
+        ("bounds", dict(alpha=1, beta=1), E.MissingParameter),
+        ("bounds", dict(alpha=0.8, beta=-1.15, delta=3.15), E.ConflictingParameters),
+        ("bounds", dict(normalize=True), E.ConflictingParameters),
+        ("bounds", dict(lambda_=30), E.NoSteadyState),
+        ("horizon", dict(horizon=0), E.InvalidParameter),
+        ("horizon", dict(), E.MissingParameter),
+        ("horizon", dict(horizon=5, schedule="weekly"), E.InvalidParameter),
+        ("horizon", dict(horizon=5, q=-2), E.InvalidParameter),
+        ("simulate", dict(scheme="modulos"), E.InvalidParameter),
+        ("simulate", dict(scheme="linear", runs=1), E.InvalidParameter),
+        ("simulate", dict(scheme="linear", horizon=0), E.InvalidParameter),
+        ("simulate", dict(scheme="uncertain", l_range=(3, 1)), E.InvalidParameter),
+        ("simulate", dict(scheme="tracking", r_range=(0, 3)), E.InvalidParameter),
+        ("simulate", dict(scheme="tracking", reference=math.inf), E.InvalidParameter),
+        ("simulate", dict(scheme="linear", mse_update="authors"), E.ConflictingParameters),
+        ("simulate", dict(scheme="modulo", scaling="random"), E.ConflictingParameters),
+        ("simulate", dict(scheme="linear", encoder="linear"), E.ConflictingParameters),
+        ("simulate", dict(scheme="uncertain", encoder="two-sided"), E.ConflictingParameters),
+        ("simulate", dict(scheme="linear", alpha=1, beta=1, delta=3), E.ConflictingParameters),
+        ("simulate", dict(scheme="modulo", alpha=2, beta=2, delta=3), E.ConflictingParameters),
+        ("simulate", dict(scheme="modulo", alpha=1), E.MissingParameter),
+        ("simulate", dict(scheme="tracking", encoder="two-sided", r_range=(0.5, 2)),
+         E.ConflictingParameters),
+    ]
+
+    def test_bad_requests_fail_alike(self):
+        for job, kwargs, kind in self.BAD:
+            with self.subTest(job=job, kwargs=kwargs):
+                call = dict(kwargs)
+                if job == "simulate":
+                    scheme = call.pop("scheme")
+                    python = lambda: modjscc.simulate(scheme, **call)
+                else:
+                    python = lambda: getattr(modjscc, job)(**call)
+                with self.assertRaises(kind) as caught:
+                    python()
+                error = caught.exception
+                out = subprocess.run([CLI, job, *cli_flags(kwargs)], capture_output=True,
+                                     text=True)
+                self.assertEqual(out.returncode, 2, out.stderr)
+                expected = str(error)
+                if isinstance(error, modjscc.ParameterError):
+                    expected = as_flags(expected, error.names)
+                self.assertEqual(out.stderr, "modjscc: error: " + expected + "\n")
+
+    def test_horizon_matches_cli(self):
+        for kwargs in (dict(horizon=6), dict(horizon=5, sigma_z2=0.125, schedule="adaptive"),
+                       dict(horizon=4, lambda_=1.2, snr_db=3.0, si_correlation=0.8,
+                            representative="centroid")):
+            with self.subTest(kwargs=kwargs):
+                text = run_cli("horizon", *cli_flags(kwargs))
+                rows = list(csv.DictReader(line for line in text.splitlines()
+                                           if not line.startswith("#")))
+                got = modjscc.horizon(**kwargs)
+                self.assertEqual(len(rows), kwargs["horizon"])
+                for i, row in enumerate(rows):
+                    self.assertEqual(int(row["T"]), got["T"][i])
+                    for key in ("two_sided_cost", "linear_cost", "modulo_cost"):
+                        self.assertEqual(float(row[key]), got[key][i], key)
+                self.assertIn(got["description"], text)
 
 
 # ---------------------------------------------------------------------------------------------
@@ -558,7 +674,7 @@ class Errors(unittest.TestCase):
         self.assertNames(ValueError, lambda: modjscc.simulate("uncertain", l_range=(3, 1)),
                          "l_range", "inverted")
         self.assertNames(ValueError, lambda: modjscc.bounds(alpha=0.75, beta=-1.18, delta=3.2),
-                         "E[A^2] = 2.33", "normalize=True")
+                         "E[A^2] = 2.33", "normalize rescales")
         self.assertNames(modjscc.NoSteadyState, lambda: modjscc.bounds(lambda_=30),
                          "no finite steady-state cost")
         self.assertTrue(issubclass(modjscc.NoSteadyState, ValueError))
@@ -591,7 +707,8 @@ class Documentation(unittest.TestCase):
     PUBLIC = ("power", "unit_power", "from_db", "to_db", "sdr", "optimize", "table",
               "table_grid", "posterior_mean", "posterior_moments", "bounds", "simulate",
               "ModuloSensor", "ModuloController", "LinearSensor", "LinearController",
-              "TwoSidedSensor", "TwoSidedController", "InvalidParameter",
+              "TwoSidedSensor", "TwoSidedController", "horizon", "ParameterError",
+              "InvalidParameter", "ConflictingParameters", "MissingParameter",
               "OutsideSupportedRange", "NoSteadyState")
 
     def test_docstrings(self):

@@ -6,6 +6,7 @@
 #include <optional>
 #include <string>
 
+#include "modjscc/api/report.hpp"
 #include "modjscc/api/setting_request.hpp"
 #include "modjscc/optimize/horizon.hpp"
 
@@ -30,5 +31,9 @@ struct HorizonReport {
 };
 
 HorizonReport run_horizon(const HorizonRequest& request);
+
+/// T (1..horizon), two_sided_cost, linear_cost, modulo_cost (lists), two_sided_steady_cost and
+/// linear_steady_cost (J_inf, null where the setup has none), si_model and description.
+Json to_json(const HorizonReport& report);
 
 }  // namespace modjscc::api

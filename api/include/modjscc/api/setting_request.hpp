@@ -28,6 +28,9 @@ struct SettingRequest {
   bool si_from_correlation() const { return !pz.has_value(); }
 };
 
+/// The channel SNR (linear) from snr_db or snr, exactly one of them; validated.
+double channel_snr(const std::optional<double>& snr_db, const std::optional<double>& snr);
+
 /// P_Z from pz, or from si_correlation and px; validated (names the field given).
 double si_noise_power(double px, const std::optional<double>& pz,
                       const std::optional<double>& si_correlation);

@@ -24,6 +24,8 @@ std::uint64_t parse_unsigned(const std::string& field, const std::string& text);
 
 /// "LOW,HIGH", each a number or a fraction ("1/3,3"), with 0 < LOW <= HIGH.
 simulate::FactorRange parse_factor_range(const std::string& field, const std::string& text);
+/// The same checks for a range given as numbers.
+void require_factor_range(const std::string& field, const simulate::FactorRange& range);
 
 /// A grid: "START:STOP:STEP" (inclusive of STOP up to rounding) or a comma list "a,b,c". Range
 /// values are start + i*step rounded to 12 significant digits (so 0.1 steps print as 0.3, not

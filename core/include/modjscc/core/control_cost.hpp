@@ -39,7 +39,7 @@ class SiModel {
   static SiModel correlation(double rho_c);
 
   /// True for model (b), whose SI ratio is the same at every step.
-  bool fixed_ratio() const noexcept { return fixed_ratio_; }
+  bool is_correlation_model() const noexcept { return correlation_model_; }
   /// P_Z/P_X at prediction variance P.
   double si_noise_ratio(double prediction_variance) const;
   /// The SI noise power P_Z at prediction variance P: sigma_Z^2 (a), or P (1 - rho_c^2)/rho_c^2
@@ -51,8 +51,9 @@ class SiModel {
   std::string describe() const;
 
  private:
-  SiModel(bool fixed_ratio, double parameter) : fixed_ratio_(fixed_ratio), parameter_(parameter) {}
-  bool fixed_ratio_;
+  SiModel(bool correlation_model, double parameter)
+      : correlation_model_(correlation_model), parameter_(parameter) {}
+  bool correlation_model_;
   double parameter_;
 };
 
