@@ -27,8 +27,9 @@ if(MODJSCC_IS_TOP_LEVEL AND NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYP
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
-set(CMAKE_CXX_STANDARD 17)
-set(CMAKE_CXX_STANDARD_REQUIRED ON)
+# The C++ standard comes from the libraries' compile feature (MODJSCC_CXX_STANDARD in
+# cmake/ModjsccTarget.cmake) to every target that links one; without extensions it is -std=c++17
+# (with them, GCC's default gnu++17 satisfies the feature and no flag is given).
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
