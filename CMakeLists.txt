@@ -49,7 +49,8 @@ add_subdirectory(optimize)
 add_subdirectory(simulate)
 add_subdirectory(api)
 
-# The umbrella target, with <modjscc/modjscc.hpp>.
+# The umbrella target, with <modjscc/modjscc.hpp>. It lists each library after those it depends
+# on: modjscc.pc links them in the reverse order.
 add_library(modjscc INTERFACE)
 add_library(modjscc::modjscc ALIAS modjscc)
 set_target_properties(modjscc PROPERTIES EXPORT_NAME modjscc)
@@ -75,9 +76,23 @@ if(MODJSCC_INSTALL)
   install(FILES ${PROJECT_BINARY_DIR}/modjsccConfig.cmake
                 ${PROJECT_BINARY_DIR}/modjsccConfigVersion.cmake
           DESTINATION ${MODJSCC_CMAKE_DIR})
-  # Relocatable: the prefix is found from where the .pc file lies.
+  # pkg-config, relocatable: the prefix is found from where the .pc file lies. Cflags and Libs
+  # are the umbrella's usage requirements, evaluated at generate time: the C++ standard, the
+  # compile definitions and options (OpenMP's), the libraries in link order (the umbrella lists
+  # each after those it depends on) and OpenMP's flag, which links its runtime.
   file(RELATIVE_PATH MODJSCC_PC_TO_PREFIX /prefix/${CMAKE_INSTALL_LIBDIR}/pkgconfig /prefix)
-  configure_file(cmake/modjscc.pc.in ${PROJECT_BINARY_DIR}/modjscc.pc @ONLY)
+  set(pc_definitions "$<TARGET_PROPERTY:modjscc,INTERFACE_COMPILE_DEFINITIONS>")
+  set(pc_options "$<TARGET_PROPERTY:modjscc,INTERFACE_COMPILE_OPTIONS>")
+  string(JOIN " " MODJSCC_PC_CFLAGS "${CMAKE_CXX${MODJSCC_CXX_STANDARD}_STANDARD_COMPILE_OPTION}"
+         "$<$<BOOL:${pc_definitions}>:-D$<JOIN:${pc_definitions}, -D>>" "$<JOIN:${pc_options}, >")
+  get_target_property(pc_libraries modjscc INTERFACE_LINK_LIBRARIES)
+  list(REVERSE pc_libraries)
+  list(TRANSFORM pc_libraries REPLACE "(.+)" "-l$<TARGET_FILE_BASE_NAME:\\1>")
+  list(JOIN pc_libraries " " MODJSCC_PC_LIBS)
+  string(APPEND MODJSCC_PC_LIBS " ${OpenMP_CXX_FLAGS}")
+  configure_file(cmake/modjscc.pc.in ${PROJECT_BINARY_DIR}/modjscc.pc.configured @ONLY)
+  file(GENERATE OUTPUT ${PROJECT_BINARY_DIR}/modjscc.pc
+       INPUT ${PROJECT_BINARY_DIR}/modjscc.pc.configured)
   install(FILES ${PROJECT_BINARY_DIR}/modjscc.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
   # The shipped coefficient tables, where CoefficientTable::shipped() looks first.
   install(FILES data/optimum_lattice.csv data/optimum_centroid.csv data/README.md
