@@ -9,16 +9,39 @@ option(MODJSCC_BUILD_TOOLS "Build the modjscc command-line tool" ${MODJSCC_IS_TO
 option(MODJSCC_BUILD_EXAMPLES "Build the example programs" ${MODJSCC_IS_TOP_LEVEL})
 option(MODJSCC_INSTALL "Generate the install rules (library, headers, CLI, CMake package)"
        ${MODJSCC_IS_TOP_LEVEL})
-# The Python module, at top level when pybind11 is found: for Debian's interpreter (the one
-# python3-numpy serves), not whatever python3 comes first on PATH.
+# The Python module, at top level when pybind11 is found, for an interpreter with numpy: the one
+# given as -DPython_EXECUTABLE=..., else the first of `python3` on PATH and /usr/bin/python3
+# (Debian's, which python3-numpy serves) that can import numpy.
 set(MODJSCC_PYTHON_DEFAULT OFF)
 if(MODJSCC_IS_TOP_LEVEL)
-  if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
-    set(Python_EXECUTABLE /usr/bin/python3)
+  if(DEFINED Python_EXECUTABLE)
+    message(STATUS "Python module: ${Python_EXECUTABLE}, as given by Python_EXECUTABLE")
+  else()
+    find_program(python3_on_path python3 NO_CACHE NO_DEFAULT_PATH PATHS ENV PATH)
+    set(python_candidates ${python3_on_path} /usr/bin/python3)
+    list(REMOVE_DUPLICATES python_candidates)
+    foreach(python_candidate IN LISTS python_candidates)
+      execute_process(COMMAND ${python_candidate} -c "import numpy" RESULT_VARIABLE python_status
+                      OUTPUT_QUIET ERROR_QUIET)
+      if(python_status EQUAL 0)
+        set(Python_EXECUTABLE ${python_candidate})
+        message(STATUS "Python module: ${python_candidate}, the first that can import numpy")
+        break()
+      endif()
+      message(STATUS "Python module: not ${python_candidate}, which cannot import numpy")
+    endforeach()
   endif()
-  set(PYBIND11_FINDPYTHON ON)
-  find_package(pybind11 2.6 CONFIG QUIET)
-  set(MODJSCC_PYTHON_DEFAULT ${pybind11_FOUND})
+  if(DEFINED Python_EXECUTABLE)
+    set(PYBIND11_FINDPYTHON ON)
+    find_package(pybind11 2.6 CONFIG QUIET)
+    set(MODJSCC_PYTHON_DEFAULT ${pybind11_FOUND})
+    if(NOT pybind11_FOUND)
+      message(STATUS "Python module off: pybind11 not found (Debian: pybind11-dev)")
+    endif()
+  else()
+    message(STATUS "Python module off: no python3 on PATH nor /usr/bin/python3 can import numpy "
+                   "(choose one with -DPython_EXECUTABLE=...)")
+  endif()
 endif()
 option(MODJSCC_BUILD_PYTHON "Build the Python module (on at top level when pybind11 is found)"
        ${MODJSCC_PYTHON_DEFAULT})
