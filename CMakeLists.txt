@@ -9,16 +9,39 @@ option(MODJSCC_BUILD_TOOLS "Build the modjscc command-line tool" ${MODJSCC_IS_TO
 option(MODJSCC_BUILD_EXAMPLES "Build the example programs" ${MODJSCC_IS_TOP_LEVEL})
 option(MODJSCC_INSTALL "Generate the install rules (library, headers, CLI, CMake package)"
        ${MODJSCC_IS_TOP_LEVEL})
-# The Python module, at top level when pybind11 is found: for Debian's interpreter (the one
-# python3-numpy serves), not whatever python3 comes first on PATH.
+# The Python module, at top level when pybind11 is found, for an interpreter with numpy: the one
+# given as -DPython_EXECUTABLE=..., else the first of `python3` on PATH and /usr/bin/python3
+# (Debian's, which python3-numpy serves) that can import numpy.
 set(MODJSCC_PYTHON_DEFAULT OFF)
 if(MODJSCC_IS_TOP_LEVEL)
-  if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
-    set(Python_EXECUTABLE /usr/bin/python3)
+  if(DEFINED Python_EXECUTABLE)
+    message(STATUS "Python module: ${Python_EXECUTABLE}, as given by Python_EXECUTABLE")
+  else()
+    find_program(python3_on_path python3 NO_CACHE NO_DEFAULT_PATH PATHS ENV PATH)
+    set(python_candidates ${python3_on_path} /usr/bin/python3)
+    list(REMOVE_DUPLICATES python_candidates)
+    foreach(python_candidate IN LISTS python_candidates)
+      execute_process(COMMAND ${python_candidate} -c "import numpy" RESULT_VARIABLE python_status
+                      OUTPUT_QUIET ERROR_QUIET)
+      if(python_status EQUAL 0)
+        set(Python_EXECUTABLE ${python_candidate})
+        message(STATUS "Python module: ${python_candidate}, the first that can import numpy")
+        break()
+      endif()
+      message(STATUS "Python module: not ${python_candidate}, which cannot import numpy")
+    endforeach()
   endif()
-  set(PYBIND11_FINDPYTHON ON)
-  find_package(pybind11 2.6 CONFIG QUIET)
-  set(MODJSCC_PYTHON_DEFAULT ${pybind11_FOUND})
+  if(DEFINED Python_EXECUTABLE)
+    set(PYBIND11_FINDPYTHON ON)
+    find_package(pybind11 2.6 CONFIG QUIET)
+    set(MODJSCC_PYTHON_DEFAULT ${pybind11_FOUND})
+    if(NOT pybind11_FOUND)
+      message(STATUS "Python module off: pybind11 not found (Debian: pybind11-dev)")
+    endif()
+  else()
+    message(STATUS "Python module off: no python3 on PATH nor /usr/bin/python3 can import numpy "
+                   "(choose one with -DPython_EXECUTABLE=...)")
+  endif()
 endif()
 option(MODJSCC_BUILD_PYTHON "Build the Python module (on at top level when pybind11 is found)"
        ${MODJSCC_PYTHON_DEFAULT})
@@ -27,8 +50,9 @@ if(MODJSCC_IS_TOP_LEVEL AND NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYP
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
-set(CMAKE_CXX_STANDARD 17)
-set(CMAKE_CXX_STANDARD_REQUIRED ON)
+# The C++ standard comes from the libraries' compile feature (MODJSCC_CXX_STANDARD in
+# cmake/ModjsccTarget.cmake) to every target that links one; without extensions it is -std=c++17
+# (with them, GCC's default gnu++17 satisfies the feature and no flag is given).
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
@@ -48,7 +72,8 @@ add_subdirectory(optimize)
 add_subdirectory(simulate)
 add_subdirectory(api)
 
-# The umbrella target, with <modjscc/modjscc.hpp>.
+# The umbrella target, with <modjscc/modjscc.hpp>. It lists each library after those it depends
+# on: modjscc.pc links them in the reverse order.
 add_library(modjscc INTERFACE)
 add_library(modjscc::modjscc ALIAS modjscc)
 set_target_properties(modjscc PROPERTIES EXPORT_NAME modjscc)
@@ -74,9 +99,23 @@ if(MODJSCC_INSTALL)
   install(FILES ${PROJECT_BINARY_DIR}/modjsccConfig.cmake
                 ${PROJECT_BINARY_DIR}/modjsccConfigVersion.cmake
           DESTINATION ${MODJSCC_CMAKE_DIR})
-  # Relocatable: the prefix is found from where the .pc file lies.
+  # pkg-config, relocatable: the prefix is found from where the .pc file lies. Cflags and Libs
+  # are the umbrella's usage requirements, evaluated at generate time: the C++ standard, the
+  # compile definitions and options (OpenMP's), the libraries in link order (the umbrella lists
+  # each after those it depends on) and OpenMP's flag, which links its runtime.
   file(RELATIVE_PATH MODJSCC_PC_TO_PREFIX /prefix/${CMAKE_INSTALL_LIBDIR}/pkgconfig /prefix)
-  configure_file(cmake/modjscc.pc.in ${PROJECT_BINARY_DIR}/modjscc.pc @ONLY)
+  set(pc_definitions "$<TARGET_PROPERTY:modjscc,INTERFACE_COMPILE_DEFINITIONS>")
+  set(pc_options "$<TARGET_PROPERTY:modjscc,INTERFACE_COMPILE_OPTIONS>")
+  string(JOIN " " MODJSCC_PC_CFLAGS "${CMAKE_CXX${MODJSCC_CXX_STANDARD}_STANDARD_COMPILE_OPTION}"
+         "$<$<BOOL:${pc_definitions}>:-D$<JOIN:${pc_definitions}, -D>>" "$<JOIN:${pc_options}, >")
+  get_target_property(pc_libraries modjscc INTERFACE_LINK_LIBRARIES)
+  list(REVERSE pc_libraries)
+  list(TRANSFORM pc_libraries REPLACE "(.+)" "-l$<TARGET_FILE_BASE_NAME:\\1>")
+  list(JOIN pc_libraries " " MODJSCC_PC_LIBS)
+  string(APPEND MODJSCC_PC_LIBS " ${OpenMP_CXX_FLAGS}")
+  configure_file(cmake/modjscc.pc.in ${PROJECT_BINARY_DIR}/modjscc.pc.configured @ONLY)
+  file(GENERATE OUTPUT ${PROJECT_BINARY_DIR}/modjscc.pc
+       INPUT ${PROJECT_BINARY_DIR}/modjscc.pc.configured)
   install(FILES ${PROJECT_BINARY_DIR}/modjscc.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
   # The shipped coefficient tables, where CoefficientTable::shipped() looks first.
   install(FILES data/optimum_lattice.csv data/optimum_centroid.csv data/README.md
