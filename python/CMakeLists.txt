@@ -1,6 +1,6 @@
-# The Python module `modjscc` (pybind11). The top level finds pybind11 (with FindPython, for
-# Debian's /usr/bin/python3, the interpreter python3-numpy serves) and adds this folder when
-# MODJSCC_BUILD_PYTHON is on. Use it from the build tree with
+# The Python module `modjscc` (pybind11). The top level chooses the interpreter (the first that
+# can import numpy, or -DPython_EXECUTABLE), finds pybind11 for it and adds this folder when
+# MODJSCC_BUILD_PYTHON is on. Use it from the build tree with that interpreter, e.g.
 #   PYTHONPATH=build/python /usr/bin/python3 -c "import modjscc; help(modjscc)"
 pybind11_add_module(modjscc_python MODULE src/module.cpp src/arguments.cpp src/reports.cpp
                     src/exceptions.cpp src/sdr_bindings.cpp src/table_bindings.cpp

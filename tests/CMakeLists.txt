@@ -58,6 +58,15 @@ if(TARGET modjscc_cli)
   add_test(NAME cli_golden_outputs
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/golden/run_golden.sh $<TARGET_FILE:modjscc_cli>)
   set_tests_properties(cli_golden_outputs PROPERTIES LABELS fast)
+  # Rows of the shipped tables recomputed byte for byte: a 5 x 4 grid fast, a 13 x 11 one slow.
+  add_test(NAME shipped_table_rows
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/golden/check_shipped_rows.sh
+                   $<TARGET_FILE:modjscc_cli> ${PROJECT_SOURCE_DIR}/data -10,0,13,27,40 -10,3,17,30)
+  add_test(NAME slow.shipped_table_rows
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/golden/check_shipped_rows.sh
+                   $<TARGET_FILE:modjscc_cli> ${PROJECT_SOURCE_DIR}/data -10:40:4 -10:30:4)
+  set_tests_properties(shipped_table_rows PROPERTIES LABELS fast)
+  set_tests_properties(slow.shipped_table_rows PROPERTIES LABELS slow)
 endif()
 
 # Every public header compiles on its own: one translation unit that includes just it.

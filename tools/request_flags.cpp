@@ -4,14 +4,6 @@
 #include "modjscc/core/invalid_parameter.hpp"
 
 namespace modjscc::cli {
-namespace {
-
-std::string shown(double value) {
-  return format_number(value);
-}
-
-}  // namespace
-
 std::string flag_of(const std::string& field) {
   std::string flag = "--" + field;
   for (char& c : flag)
@@ -25,48 +17,37 @@ std::string flag_message(const parameter_error& error) {
 
 CLI::Option* add_number(CLI::App& command, const std::string& field, double& target,
                         const std::string& help) {
-  return command
-      .add_option_function<std::string>(
-          flag_of(field),
-          [&target, field](const std::string& text) { target = api::parse_number(field, text); },
-          help)
+  return add_parsed(command, field, target, api::parse_number, help)
       ->type_name("NUMBER")
-      ->default_str(shown(target));
+      ->default_str(format_number(target));
 }
 
 CLI::Option* add_number(CLI::App& command, const std::string& field, std::optional<double>& target,
                         const std::string& help) {
-  return command
-      .add_option_function<std::string>(
-          flag_of(field),
-          [&target, field](const std::string& text) { target = api::parse_number(field, text); },
-          help)
-      ->type_name("NUMBER");
+  return add_parsed(command, field, target, api::parse_number, help)->type_name("NUMBER");
 }
+
+namespace {
+
+// parse_integer() with the flag's range.
+auto integer_in(long low, long high) {
+  return [low, high](const std::string& name, const std::string& text) {
+    return api::parse_integer(name, text, low, high);
+  };
+}
+
+}  // namespace
 
 CLI::Option* add_integer(CLI::App& command, const std::string& field, long& target, long low,
                          long high, const std::string& help) {
-  return command
-      .add_option_function<std::string>(
-          flag_of(field),
-          [&target, field, low, high](const std::string& text) {
-            target = api::parse_integer(field, text, low, high);
-          },
-          help)
+  return add_parsed(command, field, target, integer_in(low, high), help)
       ->type_name("INT")
       ->default_str(std::to_string(target));
 }
 
 CLI::Option* add_integer(CLI::App& command, const std::string& field, std::optional<long>& target,
                          long low, long high, const std::string& help) {
-  return command
-      .add_option_function<std::string>(
-          flag_of(field),
-          [&target, field, low, high](const std::string& text) {
-            target = api::parse_integer(field, text, low, high);
-          },
-          help)
-      ->type_name("INT");
+  return add_parsed(command, field, target, integer_in(low, high), help)->type_name("INT");
 }
 
 CLI::Option* add_text(CLI::App& command, const std::string& field, std::string& target,

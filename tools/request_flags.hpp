@@ -19,6 +19,15 @@ std::string flag_of(const std::string& field);
 /// An error's message with every parameter spelled as a flag.
 std::string flag_message(const parameter_error& error);
 
+/// A flag for `field` whose text `parse(field, text)` turns into the value of `target`.
+template <class Target, class Parse>
+CLI::Option* add_parsed(CLI::App& command, const std::string& field, Target& target, Parse parse,
+                        const std::string& help) {
+  return command.add_option_function<std::string>(
+      flag_of(field),
+      [&target, field, parse](const std::string& text) { target = parse(field, text); }, help);
+}
+
 /// A number flag for `field`; `target` keeps its value when the flag is not given.
 CLI::Option* add_number(CLI::App& command, const std::string& field, double& target,
                         const std::string& help);
@@ -39,12 +48,7 @@ CLI::Option* add_choice(CLI::App& command, const std::string& field, Target& tar
                         const std::string& help) {
   std::string words;
   for (const std::string& word : api::choice_names<E>()) words += (words.empty() ? "" : "|") + word;
-  return command
-      .add_option_function<std::string>(
-          flag_of(field),
-          [&target, field](const std::string& text) { target = api::parse_choice<E>(field, text); },
-          help)
-      ->type_name(words);
+  return add_parsed(command, field, target, api::parse_choice<E>, help)->type_name(words);
 }
 
 /// --snr-db | --snr (unless `with_snr` is false), --px, --pz | --si-correlation.

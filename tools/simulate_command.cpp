@@ -68,13 +68,7 @@ void run_simulate(const SimulateFlags& flags) {
 template <class Target>
 void add_range(CLI::App& command, const std::string& field, Target& target,
                const std::string& help) {
-  command
-      .add_option_function<std::string>(
-          flag_of(field),
-          [&target, field](const std::string& text) {
-            target = api::parse_factor_range(field, text);
-          },
-          help)
+  add_parsed(command, field, target, api::parse_factor_range, help)
       ->type_name("LOW,HIGH")
       ->default_str("1/3,3");
 }
@@ -120,11 +114,7 @@ void add_simulate_command(CLI::App& app) {
       ->default_str("prediction");
   add_integer(*command, "runs", request.runs, 2, 1L << 24, "independent runs R, in [2, 16777216]");
   add_integer(*command, "horizon", request.horizon, 1, 100000, "horizon T, in [1, 100000]");
-  command
-      ->add_option_function<std::string>(
-          "--seed",
-          [&request](const std::string& text) { request.seed = api::parse_unsigned("seed", text); },
-          "seed of all random streams")
+  add_parsed(*command, "seed", request.seed, api::parse_unsigned, "seed of all random streams")
       ->type_name("INT")
       ->default_str("1");
   add_text(*command, "out", flags->out, "write to FILE (atomically) instead of stdout");

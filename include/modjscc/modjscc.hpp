@@ -1,8 +1,22 @@
 #pragma once
 /// \file
 /// Everything modjscc offers, in one include: the model (core), the quadrature engine, the
-/// optimizers and the closed-loop simulator. Link modjscc::modjscc.
+/// optimizers, the closed-loop simulator and the request layer the command line and Python
+/// share (api). Link modjscc::modjscc.
 
+#include "modjscc/api/bounds_job.hpp"
+#include "modjscc/api/choices.hpp"
+#include "modjscc/api/coefficient_tables.hpp"
+#include "modjscc/api/control_figures.hpp"
+#include "modjscc/api/horizon_job.hpp"
+#include "modjscc/api/optimize_job.hpp"
+#include "modjscc/api/report.hpp"
+#include "modjscc/api/sdr_curves.hpp"
+#include "modjscc/api/sdr_job.hpp"
+#include "modjscc/api/setting_request.hpp"
+#include "modjscc/api/simulate_job.hpp"
+#include "modjscc/api/table_job.hpp"
+#include "modjscc/api/text_input.hpp"
 #include "modjscc/core/closed_forms.hpp"
 #include "modjscc/core/control_cost.hpp"
 #include "modjscc/core/encoder.hpp"

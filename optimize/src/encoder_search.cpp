@@ -189,9 +189,7 @@ std::vector<Point> distinct_leaders(std::vector<Evaluated> history, std::size_t 
   return leaders;
 }
 
-}  // namespace
-
-EncoderSearchResult optimize_encoder(const Setting& setting, const EncoderSearchOptions& options) {
+void validate(const EncoderSearchOptions& options) {
   require_positive("min_delta", options.min_delta);
   require_open_interval("max_delta", options.max_delta, options.min_delta, 1e6);
   if (options.global_evaluations < 10)
@@ -203,6 +201,72 @@ EncoderSearchResult optimize_encoder(const Setting& setting, const EncoderSearch
   require_open_interval("search_tolerance", options.search_tolerance, 1e-14, 1e-2);
   require_open_interval("polish_tolerance", options.polish_tolerance, 1e-14, 1e-2);
   require_open_interval("final_tolerance", options.final_tolerance, 1e-14, 1e-2);
+}
+
+// The global stage ranked points on a cheaper SDR: polishes the leaders on the accurate one.
+// Returns the outcome of the polish that found the best point (or the first that failed).
+StageOutcome polish_leaders(UnitPowerObjective& objective, const EncoderSearchOptions& options) {
+  const std::vector<Evaluated> global = objective.history();
+  objective.reset_best();
+  StageOutcome best_outcome;
+  const std::vector<Point> leaders =
+      distinct_leaders(global, static_cast<std::size_t>(options.polish_starts));
+  // Near pure modulo (theta = pi/2) the SDR has two ridges, alpha > 0 and alpha < 0, whose
+  // peaks differ by up to 1e-4 at high SNR and sit nearly mirrored in alpha: once the
+  // leaders are polished, the mirror of the best point starts one more polish.
+  for (std::size_t k = 0; k <= leaders.size(); ++k) {
+    const Point best = objective.best().point;
+    if (k == leaders.size() && std::abs(pi - 2 * best.theta) < 1e-3) break;  // its own mirror
+    const Point start = k < leaders.size() ? leaders[k] : Point{pi - best.theta, best.log_delta};
+    const double before = objective.best().log_sdr;
+    const StageOutcome polish =
+        run_stage(nlopt::LN_BOBYQA, objective, start, options.polish_tolerance,
+                  options.local_evaluations, options);
+    if (polish.status == SearchStatus::failed) return polish;
+    if (objective.best().log_sdr > before) best_outcome = polish;  // its status is the result's
+  }
+  return best_outcome;
+}
+
+// The best point found, at unit power with beta >= 0, and its SDR to the final tolerance.
+void report_best(const UnitPowerObjective& objective, const Setting& setting,
+                 const EncoderSearchOptions& options, EncoderSearchResult& result) {
+  const ModuloEncoder encoder =
+      quadrature::scaled_to_unit_power(objective.direction_at(objective.best().point));
+  const bool flip = encoder.beta() < 0 || (encoder.beta() == 0 && encoder.alpha() < 0);
+  result.alpha = flip ? -encoder.alpha() : encoder.alpha();
+  result.beta = flip ? -encoder.beta() : encoder.beta();
+  result.delta = encoder.delta();
+  result.power = quadrature::encoder_power(encoder);
+  quadrature::SdrOptions accurate;
+  accurate.relative_tolerance = options.final_tolerance;
+  accurate.parallel = options.parallel;
+  const auto sdr = quadrature::sdr_modulo(result.encoder(), setting, accurate);
+  result.sdr = sdr.sdr;
+  result.sdr_error_estimate = sdr.error_estimate;
+}
+
+// Where no modulo encoder beats the linear scheme by more than the SDR's accuracy (weak SI or
+// low SNR: the search ends on the ridge alpha = beta or at a cell wider than the source), the
+// result is the linear scheme itself, stated plainly rather than as an odd-looking Delta.
+void prefer_linear_when_no_better(const Setting& setting, const EncoderSearchOptions& options,
+                                  EncoderSearchResult& result) {
+  const double linear = sdr_linear(setting);
+  if (result.status == SearchStatus::failed ||
+      result.sdr > linear * (1 + options.final_tolerance) + result.sdr_error_estimate)
+    return;
+  result.alpha = result.beta = 1.0;
+  result.delta = options.max_delta;
+  result.power = quadrature::encoder_power(result.encoder());
+  result.sdr = linear;
+  result.sdr_error_estimate = 0;
+  result.message = "no modulo encoder beats the linear scheme here: it is the optimum";
+}
+
+}  // namespace
+
+EncoderSearchResult optimize_encoder(const Setting& setting, const EncoderSearchOptions& options) {
+  validate(options);
   const auto started = std::chrono::steady_clock::now();
   nlopt::srand(20261213);  // DIRECT-L and BOBYQA draw no random numbers; seeded all the same
 
@@ -210,68 +274,18 @@ EncoderSearchResult optimize_encoder(const Setting& setting, const EncoderSearch
   const Point centre{0.5 * pi, 0.5 * (std::log(options.min_delta) + std::log(options.max_delta))};
   StageOutcome outcome = run_stage(nlopt::GN_DIRECT_L, objective, centre, options.search_tolerance,
                                    options.global_evaluations, options);
+  if (outcome.status != SearchStatus::failed) outcome = polish_leaders(objective, options);
   EncoderSearchResult result;
   result.representative = options.representative;
-  if (outcome.status != SearchStatus::failed) {
-    // The global stage ranked points on a cheaper SDR: polish the leaders on the accurate one.
-    const std::vector<Evaluated> global = objective.history();
-    objective.reset_best();
-    StageOutcome best_outcome;
-    const std::vector<Point> leaders =
-        distinct_leaders(global, static_cast<std::size_t>(options.polish_starts));
-    // Near pure modulo (theta = pi/2) the SDR has two ridges, alpha > 0 and alpha < 0, whose
-    // peaks differ by up to 1e-4 at high SNR and sit nearly mirrored in alpha: once the
-    // leaders are polished, the mirror of the best point starts one more polish.
-    for (std::size_t k = 0; k <= leaders.size(); ++k) {
-      const Point best = objective.best().point;
-      if (k == leaders.size() && std::abs(pi - 2 * best.theta) < 1e-3) break;  // its own mirror
-      const Point start = k < leaders.size() ? leaders[k] : Point{pi - best.theta, best.log_delta};
-      const double before = objective.best().log_sdr;
-      const StageOutcome polish =
-          run_stage(nlopt::LN_BOBYQA, objective, start, options.polish_tolerance,
-                    options.local_evaluations, options);
-      if (polish.status == SearchStatus::failed) {
-        best_outcome = polish;
-        break;
-      }
-      if (objective.best().log_sdr > before) best_outcome = polish;  // its status is the result's
-    }
-    outcome = best_outcome;
-  }
   result.status = outcome.status;
   result.message = outcome.message;
   if (std::isfinite(objective.best().log_sdr)) {
-    const ModuloEncoder encoder =
-        quadrature::scaled_to_unit_power(objective.direction_at(objective.best().point));
-    const double power = quadrature::encoder_power(encoder);
-    const bool flip = encoder.beta() < 0 || (encoder.beta() == 0 && encoder.alpha() < 0);
-    result.alpha = flip ? -encoder.alpha() : encoder.alpha();
-    result.beta = flip ? -encoder.beta() : encoder.beta();
-    result.delta = encoder.delta();
-    result.power = power;
-    quadrature::SdrOptions accurate;
-    accurate.relative_tolerance = options.final_tolerance;
-    accurate.parallel = options.parallel;
-    const auto sdr = quadrature::sdr_modulo(result.encoder(), setting, accurate);
-    result.sdr = sdr.sdr;
-    result.sdr_error_estimate = sdr.error_estimate;
+    report_best(objective, setting, options, result);
   } else if (result.status != SearchStatus::failed) {
     result.status = SearchStatus::failed;
     result.message = "no point was evaluated";
   }
-  // Where no modulo encoder beats the linear scheme by more than the SDR's accuracy (weak SI or
-  // low SNR: the search ends on the ridge alpha = beta or at a cell wider than the source), the
-  // result is the linear scheme itself, stated plainly rather than as an odd-looking Delta.
-  const double linear = sdr_linear(setting);
-  if (result.status != SearchStatus::failed &&
-      result.sdr <= linear * (1 + options.final_tolerance) + result.sdr_error_estimate) {
-    result.alpha = result.beta = 1.0;
-    result.delta = options.max_delta;
-    result.power = quadrature::encoder_power(result.encoder());
-    result.sdr = linear;
-    result.sdr_error_estimate = 0;
-    result.message = "no modulo encoder beats the linear scheme here: it is the optimum";
-  }
+  prefer_linear_when_no_better(setting, options, result);
   if (result.message.empty()) result.message = "the local polish met its tolerances";
   result.evaluations = objective.evaluations() + 1;
   result.seconds =

@@ -81,9 +81,7 @@ Broadcast two_sided_inputs(const char* first, const py::object& value, const py:
                     {"pz", pz}});
 }
 
-}  // namespace
-
-void init_codecs(py::module_& m) {
+void bind_modulo_codecs(py::module_& m) {
   add_encoder_properties(
       py::class_<simulate::ModuloSensor>(
           m, "ModuloSensor",
@@ -185,7 +183,9 @@ modjscc.posterior_mean with this controller's encoder and SNR.
                    ", snr=" + format_number(c.snr()) + ", representative='" +
                    to_string(e.representative()) + "')";
           }));
+}
 
+void bind_linear_codecs(py::module_& m) {
   py::class_<simulate::LinearSensor>(
       m, "LinearSensor",
       R"doc(The sensor of the linear code: A = x / sqrt(p_enc) (Scheme 2: x the controller's prediction
@@ -245,7 +245,9 @@ Broadcasts; a float for scalars, else an ndarray.
       .def("__repr__", [](const simulate::LinearController& c) {
         return "LinearController(snr=" + format_number(c.snr()) + ")";
       });
+}
 
+void bind_two_sided_codecs(py::module_& m) {
   py::class_<simulate::TwoSidedSensor>(
       m, "TwoSidedSensor",
       R"doc(The sensor of Scheme 1 (two-sided SI, the benchmark): it also sees the SI y and the
@@ -313,6 +315,14 @@ Broadcasts; a float for scalars, else an ndarray.
       .def("__repr__", [](const simulate::TwoSidedController& c) {
         return "TwoSidedController(snr=" + format_number(c.snr()) + ")";
       });
+}
+
+}  // namespace
+
+void init_codecs(py::module_& m) {
+  bind_modulo_codecs(m);
+  bind_linear_codecs(m);
+  bind_two_sided_codecs(m);
 }
 
 }  // namespace modjscc::python

@@ -46,18 +46,26 @@ py::object bounds(const py::object& lambda, const py::object& sigma_w2, const py
   return report_columns(in.broadcast(), reports, {"representative", "optimized"});
 }
 
+// The control setup's keyword arguments of horizon() and simulate().
+api::ControlRequest control_arguments(const py::object& lambda, const py::object& sigma_w2,
+                                      const py::object& snr_db, const py::object& q,
+                                      const py::object& r, const py::object& sigma_z2,
+                                      const py::object& si_correlation) {
+  return {real_argument("lambda_", lambda),
+          real_argument("sigma_w2", sigma_w2),
+          real_argument("snr_db", snr_db),
+          real_argument("q", q),
+          real_argument("r", r),
+          optional_real("sigma_z2", sigma_z2),
+          optional_real("si_correlation", si_correlation)};
+}
+
 py::object horizon(const py::object& horizon, const py::object& lambda, const py::object& sigma_w2,
                    const py::object& snr_db, const py::object& q, const py::object& r,
                    const py::object& sigma_z2, const py::object& si_correlation,
                    const py::object& representative, const py::object& schedule) {
   api::HorizonRequest request;
-  request.control = {real_argument("lambda_", lambda),
-                     real_argument("sigma_w2", sigma_w2),
-                     real_argument("snr_db", snr_db),
-                     real_argument("q", q),
-                     real_argument("r", r),
-                     optional_real("sigma_z2", sigma_z2),
-                     optional_real("si_correlation", si_correlation)};
+  request.control = control_arguments(lambda, sigma_w2, snr_db, q, r, sigma_z2, si_correlation);
   request.representative = representative_argument(representative);
   if (given(horizon)) request.horizon = integer_argument("horizon", horizon);
   request.schedule = api::parse_choice<optimize::CoefficientSchedule>(
@@ -98,13 +106,7 @@ py::object simulate_scheme(const py::object& scheme, const py::object& lambda,
                            const py::object& horizon, const py::object& seed) {
   api::SimulateRequest request;
   request.scheme = optional_choice<simulate::Scheme>("scheme", scheme);
-  request.control = {real_argument("lambda_", lambda),
-                     real_argument("sigma_w2", sigma_w2),
-                     real_argument("snr_db", snr_db),
-                     real_argument("q", q),
-                     real_argument("r", r),
-                     optional_real("sigma_z2", sigma_z2),
-                     optional_real("si_correlation", si_correlation)};
+  request.control = control_arguments(lambda, sigma_w2, snr_db, q, r, sigma_z2, si_correlation);
   request.coefficients = {optional_real("alpha", alpha), optional_real("beta", beta),
                           optional_real("delta", delta), representative_argument(representative),
                           normalize};
