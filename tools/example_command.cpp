@@ -3,16 +3,19 @@
 #include <cmath>
 #include <cstdio>
 
+#include "modjscc/api/optimize_job.hpp"
+#include "modjscc/api/sdr_job.hpp"
 #include "modjscc/core/closed_forms.hpp"
-#include "modjscc/optimize/encoder_search.hpp"
 #include "modjscc/quadrature/power.hpp"
-#include "modjscc/quadrature/sdr.hpp"
 
 namespace modjscc::cli {
 
 void run_example() {
   constexpr double rho_c = 0.9, snr_db = 10.0;
-  const Setting setting = Setting::from_snr_db(1.0, si_noise_ratio_from_correlation(rho_c), snr_db);
+  api::SettingRequest fig2;
+  fig2.snr_db = snr_db;
+  fig2.si_correlation = rho_c;
+  const Setting setting = fig2.setting();
   struct Row {
     const char* name;
     ModuloEncoder encoder;
@@ -30,9 +33,7 @@ void run_example() {
   std::printf("  %-40s %-14s %-10s %-10s %s\n", "scheme", "representative", "E[A^2]", "SDR (dB)",
               "error bound (dB)");
   for (Representative representative : {Representative::lattice, Representative::centroid}) {
-    optimize::EncoderSearchOptions options;
-    options.representative = representative;
-    const auto best = optimize::optimize_encoder(setting, options);
+    const auto best = api::run_optimize({fig2, representative}).result;
     char name[96];
     std::snprintf(name, sizeof name, "optimized (%.4f, %.4f, %.4f)", best.delta, best.alpha,
                   best.beta);
@@ -43,8 +44,13 @@ void run_example() {
   }
   for (const Row& row : rows) {
     const double power = quadrature::encoder_power(row.encoder);
-    const ModuloEncoder unit = quadrature::scaled_to_unit_power(row.encoder);
-    const auto result = quadrature::sdr_modulo(unit, setting);
+    api::SdrRequest request{fig2,
+                            row.encoder.alpha(),
+                            row.encoder.beta(),
+                            row.encoder.delta(),
+                            row.encoder.representative(),
+                            true};
+    const quadrature::SdrResult result = api::run_sdr(request).result;
     std::printf("  %-40s %-14s %-10.6f %-10.6f %.1e   (scaled to E[A^2] = 1)\n", row.name,
                 to_string(row.encoder.representative()).c_str(), power, 10 * std::log10(result.sdr),
                 10 * std::log10(1 + result.relative_error_estimate));
