@@ -7,6 +7,7 @@
 
 #include "modjscc/api/bounds_job.hpp"
 #include "modjscc/core/setting.hpp"
+#include "output_files.hpp"
 #include "request_flags.hpp"
 
 namespace modjscc::cli {
@@ -58,7 +59,7 @@ std::string summary(const api::BoundsReport& b) {
 
 void run_bounds(const BoundsFlags& flags) {
   const api::BoundsReport report = api::run_bounds(flags.request);
-  std::cout << (flags.json ? api::to_json(report).dump() + "\n" : summary(report));
+  write_stdout((flags.json ? api::to_json(report).dump() + "\n" : summary(report)));
 }
 
 }  // namespace

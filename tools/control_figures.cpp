@@ -9,6 +9,7 @@
 #include "modjscc/api/control_figures.hpp"
 #include "modjscc/core/setting.hpp"
 #include "output.hpp"
+#include "output_files.hpp"
 #include "progress.hpp"
 #include "provenance.hpp"
 #include "request_flags.hpp"
@@ -48,22 +49,15 @@ std::string csv_text(const api::ControlFigureReport& report, const api::FigurePa
   return csv;
 }
 
-// A gnuplot single-quoted string: quotes doubled.
-std::string gnuplot_string(const std::string& text) {
-  std::string out = "'";
-  for (char c : text) out += c == '\'' ? std::string("''") : std::string(1, c);
-  return out + "'";
-}
-
-void draw(const std::string& path, const api::FigurePanel& panel) {
+void draw(const GnuplotPicture& picture, const api::FigurePanel& panel) {
   static const char* colors[] = {"#000000", "#1f77b4", "#d62728", "#2ca02c", "#9467bd",
                                  "#ff7f0e", "#8c564b", "#e377c2", "#17becf", "#7f7f7f"};
   std::ostringstream script;
   script.precision(10);
   std::string wrapped = panel.title;  // one line per clause
   for (std::size_t at = wrapped.find("; "); at != std::string::npos; at = wrapped.find("; "))
-    wrapped.replace(at, 2, "\\n");
-  script << gnuplot_preamble("--out", path) << "set title \"" << wrapped << "\" noenhanced\n"
+    wrapped.replace(at, 2, "\n");
+  script << picture.preamble() << "set title " << gnuplot_quoted(wrapped) << " noenhanced\n"
          << "set xlabel 't'\nset ylabel 'average cost Jbar_t (dB)' noenhanced\nset grid\n"
          << "set key below noenhanced\n";
   for (std::size_t i = 0; i < panel.curves.size(); ++i) {
@@ -76,9 +70,9 @@ void draw(const std::string& path, const api::FigurePanel& panel) {
   for (std::size_t i = 0; i < panel.curves.size(); ++i)
     script << (i ? ", \\\n     " : "") << "$c" << i << " using 1:2 with lines lw 2 "
            << (panel.curves[i].dashed ? "dt 2 " : "") << "lc rgb '" << colors[i % 10] << "' title "
-           << gnuplot_string(panel.curves[i].title);
+           << gnuplot_quoted(panel.curves[i].title);
   script << "\n";
-  run_gnuplot(script.str(), path);
+  picture.draw(script.str());
 }
 
 void print_summary(const api::ControlFigureReport& report, const api::FigurePanel& panel,
@@ -95,8 +89,8 @@ void print_summary(const api::ControlFigureReport& report, const api::FigurePane
 }
 
 void run_figure(const FigureFlags& flags) {
-  flags.request.validate();
-  std::filesystem::create_directories(flags.out);
+  flags.request.validate();  // everything is checked before any work
+  check_output_folder("out", flags.out);
   auto stem_of = [&](const api::FigurePanel& panel) {
     return (std::filesystem::path(flags.out) / panel.stem).string();
   };
@@ -110,10 +104,11 @@ void run_figure(const FigureFlags& flags) {
           progress.reset();
         }
       });
+  std::filesystem::create_directories(flags.out);
   for (const api::FigurePanel& panel : report.panels) {
     const std::string stem = stem_of(panel);
-    write_file_atomically(stem + ".csv", csv_text(report, panel));
-    draw(stem + ".png", panel);
+    write_output(stem + ".csv", csv_text(report, panel));
+    draw(GnuplotPicture("out", stem + ".png"), panel);
     print_summary(report, panel, stem);
   }
 }

@@ -1,17 +1,33 @@
 #pragma once
-// Pictures with gnuplot: the terminal for a .png or .svg path, and running a script so that the
-// picture appears atomically (drawn to a temporary file, then renamed).
+// Pictures with gnuplot. No character of a user's path ever reaches gnuplot: it runs (without a
+// shell) in a private temporary folder and writes a fixed file name there, which the tool then
+// writes to the path (output_files.hpp); its messages are kept and reported on failure.
 
 #include <string>
 
 namespace modjscc::cli {
 
-/// "set terminal ...\nset output '<temporary>'\n" for `path` ending in .png or .svg; throws
-/// std::invalid_argument naming `flag` otherwise.
-std::string gnuplot_preamble(const std::string& flag, const std::string& path);
+/// One picture to draw, .png or .svg.
+class GnuplotPicture {
+ public:
+  /// Checks `path` before any work: it ends in .png or .svg and can be written. Throws
+  /// invalid_parameter naming `field` (the flag's field, e.g. "plot").
+  GnuplotPicture(const std::string& field, std::string path);
 
-/// Runs gnuplot on `script` (which starts with gnuplot_preamble(path)) and moves the picture to
-/// `path`. Throws std::runtime_error when gnuplot is missing or fails.
-void run_gnuplot(const std::string& script, const std::string& path);
+  /// "set terminal ...\nset output '<fixed name>'\n": the start of the picture's script.
+  std::string preamble() const;
+
+  /// Runs gnuplot on `script` (which starts with preamble()) and writes the picture to the path.
+  /// Throws std::runtime_error with gnuplot's own message when it is missing or fails.
+  void draw(const std::string& script) const;
+
+  const std::string& path() const { return path_; }
+
+ private:
+  std::string path_, extension_;
+};
+
+/// `text` as a gnuplot double-quoted string: quotes and backslashes escaped, line breaks as \n.
+std::string gnuplot_quoted(const std::string& text);
 
 }  // namespace modjscc::cli

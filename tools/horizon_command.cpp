@@ -2,12 +2,14 @@
 
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <sstream>
 
 #include "gnuplot.hpp"
 #include "modjscc/api/horizon_job.hpp"
 #include "modjscc/core/setting.hpp"
 #include "output.hpp"
+#include "output_files.hpp"
 #include "provenance.hpp"
 #include "request_flags.hpp"
 
@@ -19,12 +21,12 @@ struct HorizonFlags {
   std::string out, plot;
 };
 
-void draw(const std::string& path, const api::HorizonReport& report) {
+void draw(const GnuplotPicture& picture, const api::HorizonReport& report) {
   const optimize::HorizonCosts& c = report.costs;
   std::ostringstream script;
   script.precision(17);
-  script << gnuplot_preamble("--plot", path) << "set title \"" << report.description
-         << "\" noenhanced\n"
+  script << picture.preamble() << "set title " << gnuplot_quoted(report.description)
+         << " noenhanced\n"
          << "set xlabel 'horizon T'\nset ylabel 'average cost (dB)'\nset grid\n"
          << "set key top right noenhanced\n$data << EOD\n";
   for (std::size_t t = 0; t < c.linear.size(); ++t)
@@ -41,12 +43,14 @@ void draw(const std::string& path, const api::HorizonReport& report) {
     script << ", \\\n     " << to_db(report.linear->cost)
            << " with lines dt 2 lc rgb '#1f77b4' title 'linear, steady state'";
   script << "\n\n";
-  run_gnuplot(script.str(), path);
+  picture.draw(script.str());
 }
 
 void run_horizon(const HorizonFlags& flags) {
-  flags.request.validate();
-  if (!flags.plot.empty()) gnuplot_preamble("--plot", flags.plot);  // checked before any work
+  flags.request.validate();  // everything is checked before any work
+  std::optional<GnuplotPicture> picture;
+  if (!flags.plot.empty()) picture.emplace("plot", flags.plot);
+  if (!flags.out.empty()) check_output_file("out", flags.out);
   const api::HorizonReport report = api::run_horizon(flags.request);
   const optimize::HorizonCosts& costs = report.costs;
   std::string csv = "# " + provenance_line() + " | " + report.description +
@@ -55,10 +59,10 @@ void run_horizon(const HorizonFlags& flags) {
     csv += std::to_string(t + 1) + "," + number17(costs.two_sided[t]) + "," +
            number17(costs.linear[t]) + "," + number17(costs.modulo[t]) + "\n";
   if (flags.out.empty())
-    std::cout << csv;
+    write_stdout(csv);
   else
-    write_file_atomically(flags.out, csv);
-  if (!flags.plot.empty()) draw(flags.plot, report);
+    write_output(flags.out, csv);
+  if (picture) draw(*picture, report);
 }
 
 }  // namespace

@@ -8,6 +8,7 @@
 #include "example_command.hpp"
 #include "horizon_command.hpp"
 #include "optimize_command.hpp"
+#include "output_files.hpp"
 #include "plot_command.hpp"
 #include "provenance.hpp"
 #include "request_flags.hpp"
@@ -15,6 +16,18 @@
 #include "simulate_command.hpp"
 #include "table_command.hpp"
 #include "version.hpp"
+
+namespace {
+
+// One line on stderr, with the message made one line (control characters escaped).
+int fail(int status, const std::string& message) {
+  std::string line;
+  for (char c : message) line += c == '\n' ? std::string("\\n") : std::string(1, c);
+  std::cerr << (status == 2 ? "modjscc: error: " : "modjscc: failed: ") << line << "\n";
+  return status;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{
@@ -34,25 +47,23 @@ int main(int argc, char** argv) {
   modjscc::cli::add_example_command(app);
   modjscc::cli::record_command_line(argc, argv);
   try {
-    app.parse(argc, argv);
-    if (app.get_subcommands().empty()) modjscc::cli::run_default_bounds();
-  } catch (const CLI::Success& e) {  // --help, --help-all, --version
-    return app.exit(e);
+    try {
+      app.parse(argc, argv);
+      if (app.get_subcommands().empty()) modjscc::cli::run_default_bounds();
+    } catch (const CLI::Success& e) {  // --help, --help-all, --version
+      app.exit(e);
+    }
+    modjscc::cli::flush_stdout();  // a lost output is a failure, not a success
   } catch (const CLI::ParseError& e) {
-    std::cerr << "modjscc: error: " << e.what() << " (see --help)\n";
-    return 2;
+    return fail(2, std::string(e.what()) + " (see --help)");
   } catch (const modjscc::parameter_error& e) {  // bad values, named by the request layer
-    std::cerr << "modjscc: error: " << modjscc::cli::flag_message(e) << "\n";
-    return 2;
+    return fail(2, modjscc::cli::flag_message(e));
   } catch (const std::invalid_argument& e) {  // bad values, named by the library
-    std::cerr << "modjscc: error: " << e.what() << "\n";
-    return 2;
+    return fail(2, e.what());
   } catch (const std::domain_error& e) {  // modjscc::outside_supported_range
-    std::cerr << "modjscc: error: " << e.what() << "\n";
-    return 2;
+    return fail(2, e.what());
   } catch (const std::exception& e) {
-    std::cerr << "modjscc: failed: " << e.what() << "\n";
-    return 1;
+    return fail(1, e.what());
   }
   return 0;
 }

@@ -7,6 +7,7 @@
 #include "modjscc/api/optimize_job.hpp"
 #include "modjscc/core/closed_forms.hpp"
 #include "output.hpp"
+#include "output_files.hpp"
 #include "request_flags.hpp"
 
 namespace modjscc::cli {
@@ -44,8 +45,8 @@ std::string summary(const api::OptimizeReport& report, bool si_from_correlation)
 
 void run_optimize(const OptimizeFlags& flags) {
   const api::OptimizeReport report = api::run_optimize(flags.request);
-  std::cout << (flags.json ? json17(api::to_json(report)) + "\n"
-                           : summary(report, flags.request.setting.si_from_correlation()));
+  write_stdout((flags.json ? json17(api::to_json(report)) + "\n"
+                           : summary(report, flags.request.setting.si_from_correlation())));
   if (report.result.status == optimize::SearchStatus::failed)
     throw std::runtime_error("the search failed: " + report.result.message);
 }

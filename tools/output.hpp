@@ -1,6 +1,6 @@
 #pragma once
 // Output helpers shared by the subcommands: number formatting, reports as one-line JSON and CSV
-// rows, and files written atomically.
+// rows.
 
 #include <string>
 
@@ -17,9 +17,5 @@ std::string json17(const api::Json& report);
 std::string csv_header(const api::Json& report);
 /// The values of a flat report as one CSV line.
 std::string csv_row(const api::Json& report);
-
-/// Writes `text` to `path` through a temporary file in the same folder, renamed into place, so
-/// a failure never leaves a half-written file where a good one was. Throws std::runtime_error.
-void write_file_atomically(const std::string& path, const std::string& text);
 
 }  // namespace modjscc::cli

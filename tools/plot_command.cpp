@@ -8,6 +8,7 @@
 #include "modjscc/api/sdr_curves.hpp"
 #include "modjscc/api/text_input.hpp"
 #include "output.hpp"
+#include "output_files.hpp"
 #include "progress.hpp"
 #include "provenance.hpp"
 #include "request_flags.hpp"
@@ -21,12 +22,12 @@ struct PlotFlags {
   bool quiet = false;
 };
 
-void draw(const std::string& out, const api::SdrCurvesReport& report) {
+void draw(const GnuplotPicture& picture, const api::SdrCurvesReport& report) {
   const auto& curves = api::sdr_curves();
   std::ostringstream script;
   script.precision(17);
-  script << gnuplot_preamble("--out", out);
-  script << "set title \"" << report.title << "\" noenhanced\n"
+  script << picture.preamble();
+  script << "set title " << gnuplot_quoted(report.title) << " noenhanced\n"
          << "set xlabel 'SNR (dB)'\nset ylabel 'SDR (dB)'\nset grid\nset key top left noenhanced\n"
          << "$data << EOD\n";
   for (std::size_t i = 0; i < report.snr_db.size(); ++i) {
@@ -45,7 +46,7 @@ void draw(const std::string& out, const api::SdrCurvesReport& report) {
            << (points ? "linespoints" : "lines") << " " << styles[c] << " title '"
            << curves[c].title << "'";
   }
-  run_gnuplot(script.str(), out);
+  picture.draw(script.str());
 }
 
 std::string csv_text(const api::SdrCurvesReport& report) {
@@ -61,17 +62,18 @@ std::string csv_text(const api::SdrCurvesReport& report) {
 }
 
 void run_plot(PlotFlags& flags) {
-  gnuplot_preamble("--out", flags.out);  // checks the extension before any work
+  const GnuplotPicture picture("out", flags.out);  // checked before any work
+  const std::string extension = flags.out.substr(flags.out.rfind('.') + 1);
+  const std::string data_path = flags.out.substr(0, flags.out.size() - extension.size()) + "csv";
+  check_output_file("out", data_path);
   flags.request.snr_db = api::parse_grid("snr_db", flags.snr_db, -300, 300);
   flags.request.validate();
   Progress progress(flags.request.snr_db.size(), 0, flags.quiet);
   const api::SdrCurvesReport report = api::run_sdr_curves(flags.request, [&] { progress.step(); });
   progress.finish();
-  const std::string extension = flags.out.substr(flags.out.rfind('.') + 1);
-  const std::string data_path = flags.out.substr(0, flags.out.size() - extension.size()) + "csv";
-  write_file_atomically(data_path, csv_text(report));
-  draw(flags.out, report);
-  std::printf("wrote %s and %s\n", flags.out.c_str(), data_path.c_str());
+  write_output(data_path, csv_text(report));
+  draw(picture, report);
+  write_stdout("wrote " + flags.out + " and " + data_path + "\n");
 }
 
 // --out (the picture; its data go beside it) and --quiet.

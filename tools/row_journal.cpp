@@ -1,14 +1,25 @@
 #include "row_journal.hpp"
 
 #include <algorithm>
+#include <cstdint>
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
 
+#include "checksum.hpp"
 #include "output.hpp"
+#include "output_files.hpp"
 
 namespace modjscc::cli {
+namespace {
+
+std::string journal_line(std::size_t index, const std::string& row) {
+  return std::to_string(index) + "\t" + checksum(row) + "\t" + row + "\n";
+}
+
+}  // namespace
 
 RowJournal::RowJournal(std::string path, const std::string& signature, const std::string& header,
                        std::size_t rows)
@@ -29,22 +40,31 @@ RowJournal::RowJournal(std::string path, const std::string& signature, const std
                                   "' holds the finished rows of a different job (other "
                                   "arguments or version): rerun with its arguments, or delete it");
     header_ = lines[1];
+    std::size_t damaged = 0;
     for (std::size_t i = 2; i < lines.size(); ++i) {
-      const std::size_t tab = lines[i].find('\t');
+      const std::size_t tab = lines[i].find('\t'), second = lines[i].find('\t', tab + 1);
       char* end = nullptr;
       const unsigned long index = std::strtoul(lines[i].c_str(), &end, 10);
-      if (tab == std::string::npos || end != lines[i].c_str() + tab || index >= rows ||
-          finished_[index])
+      if (second == std::string::npos || end != lines[i].c_str() + tab || index >= rows ||
+          finished_[index] ||
+          lines[i].substr(tab + 1, second - tab - 1) != checksum(lines[i].substr(second + 1))) {
+        ++damaged;
         continue;
-      rows_[index] = lines[i].substr(tab + 1);
+      }
+      rows_[index] = lines[i].substr(second + 1);
       finished_[index] = true;
     }
+    if (damaged > 0)
+      std::fprintf(stderr,
+                   "modjscc: note: %zu line(s) of '%s' were damaged (their checksums do not "
+                   "match) and are computed again\n",
+                   damaged, path_.c_str());
   }
   // Rewrite it clean (without a torn line), then append from there.
   std::string clean = signature + "\n" + header_ + "\n";
   for (std::size_t i = 0; i < rows; ++i)
-    if (finished_[i]) clean += std::to_string(i) + "\t" + rows_[i] + "\n";
-  write_file_atomically(path_, clean);
+    if (finished_[i]) clean += journal_line(i, rows_[i]);
+  write_output(path_, clean);
   file_ = std::fopen(path_.c_str(), "ab");
   if (!file_) throw std::runtime_error("cannot append to '" + path_ + "'");
 }
@@ -60,7 +80,7 @@ std::size_t RowJournal::finished_count() const {
 void RowJournal::append(std::size_t index, const std::string& row) {
   rows_[index] = row;
   finished_[index] = true;
-  const std::string line = std::to_string(index) + "\t" + row + "\n";
+  const std::string line = journal_line(index, row);
   if (std::fwrite(line.data(), 1, line.size(), file_) != line.size() || std::fflush(file_) != 0)
     throw std::runtime_error("cannot append to '" + path_ + "'");
 }

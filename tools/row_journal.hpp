@@ -8,8 +8,8 @@
 namespace modjscc::cli {
 
 /// A journal "FILE.partial": a signature line (what job it belongs to), a header line, then
-/// one "index<TAB>row" line per finished row, appended and flushed as each row finishes. A
-/// run killed at any moment leaves at most a torn last line, which the next run drops.
+/// one "index<TAB>checksum<TAB>row" line per finished row, appended and flushed as each row
+/// finishes. A run killed at any moment leaves at most a torn last line, which the next run drops.
 class RowJournal {
  public:
   /// Opens the journal at `path` for the job `signature` with `rows` rows, or starts one with

@@ -4,8 +4,10 @@
 #include <memory>
 #include <sstream>
 
-#include "modjscc/api/sdr_job.hpp"
+#include "modjscc/api/sdr_batch.hpp"
 #include "output.hpp"
+#include "output_files.hpp"
+#include "progress.hpp"
 #include "provenance.hpp"
 #include "request_flags.hpp"
 
@@ -15,7 +17,7 @@ namespace {
 struct SdrFlags {
   api::SdrRequest request;
   std::string input, out;
-  bool json = false;
+  bool json = false, quiet = false;
 };
 
 std::string summary(const api::Json& r, bool si_from_correlation) {
@@ -45,9 +47,14 @@ std::string summary(const api::Json& r, bool si_from_correlation) {
 
 // Rows of a CSV batch, each validated before any work; CSV out (JSON lines with --json).
 void run_batch(const SdrFlags& flags) {
+  const std::vector<api::SdrBatchRow> rows = api::read_sdr_batch(flags.input, flags.request);
+  Progress progress(rows.size(), 0, flags.quiet);
+  const std::vector<api::SdrReport> reports =
+      api::run_sdr_batch(flags.input, rows, [&] { progress.step(); });
+  progress.finish();
   std::string text;
-  for (const api::SdrBatchRow& row : api::read_sdr_batch(flags.input, flags.request)) {
-    const api::Json record = api::to_json(api::run_sdr(row.request));
+  for (const api::SdrReport& report : reports) {
+    const api::Json record = api::to_json(report);
     if (flags.json) {
       text += json17(record) + "\n";
     } else {
@@ -56,21 +63,22 @@ void run_batch(const SdrFlags& flags) {
     }
   }
   if (flags.out.empty())
-    std::cout << text;
+    write_stdout(text);
   else
-    write_file_atomically(flags.out, (flags.json ? "" : "# " + provenance_line() + "\n") + text);
+    write_output(flags.out, (flags.json ? "" : "# " + provenance_line() + "\n") + text);
 }
 
 void run_sdr(const SdrFlags& flags) {
+  if (!flags.out.empty()) check_output_file("out", flags.out);  // before any work
   if (!flags.input.empty()) return run_batch(flags);
   const api::Json record = api::to_json(api::run_sdr(flags.request));
   const std::string text = flags.json
                                ? json17(record) + "\n"
                                : summary(record, flags.request.setting.si_from_correlation());
   if (flags.out.empty())
-    std::cout << text;
+    write_stdout(text);
   else
-    write_file_atomically(flags.out, text);
+    write_output(flags.out, text);
 }
 
 }  // namespace
@@ -95,6 +103,7 @@ void add_sdr_command(CLI::App& app) {
            "CSV of points (header snr_db,pz,alpha,beta,delta[,px][,representative]; absent "
            "columns take --px and --representative); writes one CSV row per point");
   add_text(*sdr, "out", flags->out, "write the result to FILE (atomically) instead of stdout");
+  sdr->add_flag("--quiet", flags->quiet, "no progress bar on stderr (--input)");
   sdr->callback([flags] { run_sdr(*flags); });
 }
 

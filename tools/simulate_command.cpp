@@ -7,6 +7,7 @@
 #include "modjscc/api/simulate_job.hpp"
 #include "modjscc/api/text_input.hpp"
 #include "output.hpp"
+#include "output_files.hpp"
 #include "progress.hpp"
 #include "provenance.hpp"
 #include "request_flags.hpp"
@@ -36,6 +37,8 @@ std::string csv_text(const api::SimulateReport& report) {
 }
 
 void run_simulate(const SimulateFlags& flags) {
+  flags.request.validate();  // everything is checked before any work
+  if (!flags.out.empty()) check_output_file("out", flags.out);
   const api::SimulationPlan plan = api::plan_simulation(flags.request);
   const simulate::SimulationOptions& options = plan.options;
   api::SimulationHooks hooks;
@@ -58,9 +61,9 @@ void run_simulate(const SimulateFlags& flags) {
 
   const std::string text = flags.json ? api::to_json(report).dump() + "\n" : csv_text(report);
   if (flags.out.empty()) {
-    std::cout << text;
+    write_stdout(text);
   } else {
-    write_file_atomically(flags.out, text);
+    write_output(flags.out, text);
     journal->remove();
   }
 }

@@ -7,6 +7,7 @@
 #include "modjscc/api/table_job.hpp"
 #include "modjscc/api/text_input.hpp"
 #include "output.hpp"
+#include "output_files.hpp"
 #include "progress.hpp"
 #include "request_flags.hpp"
 #include "row_journal.hpp"
@@ -46,6 +47,7 @@ void run_table(const TableFlags& flags) {
                             api::parse_grid("px_over_pz_db", flags.px_over_pz_db, -300, 300),
                             flags.representative};
   request.validate();
+  check_output_file("out", flags.out);
   const bool csv = flags.format == api::TableFormat::csv;
   const std::string command = "modjscc table --snr-db " + flags.snr_db + " --px-over-pz-db " +
                               flags.px_over_pz_db + " --representative " +
@@ -78,7 +80,7 @@ void run_table(const TableFlags& flags) {
     text += "\n";
   }
   for (std::size_t i = 0; i < request.size(); ++i) text += journal.row(i) + "\n";
-  write_file_atomically(flags.out, text);
+  write_output(flags.out, text);
   journal.remove();
 }
 

@@ -53,6 +53,51 @@ std::vector<std::string> split_fields(const std::string& line, char separator) {
   return fields;
 }
 
+std::vector<std::string> csv_fields(const std::string& line) {
+  std::vector<std::string> fields;
+  std::string field;
+  bool quoted = false;
+  for (std::size_t i = 0; i <= line.size(); ++i) {
+    const char c = i < line.size() ? line[i] : ',';
+    if (quoted) {
+      if (i == line.size()) throw parameter_error("a quoted field is not closed");
+      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
+        field += '"';
+        ++i;
+      } else if (c == '"') {
+        quoted = false;
+      } else {
+        field += c;
+      }
+    } else if (c == ',') {
+      fields.push_back(trimmed(field));
+      field.clear();
+    } else if (c == '"' && trimmed(field).empty()) {
+      field.clear();
+      quoted = true;
+    } else {
+      field += c;
+    }
+  }
+  return fields;
+}
+
+bool read_line(std::istream& in, std::string& line, std::size_t longest) {
+  line.clear();
+  for (int c; (c = in.get()) != std::char_traits<char>::eof();) {
+    if (c == '\n') {
+      if (!line.empty() && line.back() == '\r') line.pop_back();
+      return true;
+    }
+    if (line.size() == longest)
+      throw parameter_error("the line is longer than " + std::to_string(longest) +
+                            " bytes (is this a CSV file?)");
+    line += static_cast<char>(c);
+  }
+  if (!line.empty() && line.back() == '\r') line.pop_back();
+  return !line.empty();
+}
+
 double parse_number(const std::string& field, const std::string& text) {
   if (!is_decimal(text))
     throw invalid_parameter(field, text, "a decimal number", "is not a decimal number");

@@ -4,8 +4,6 @@
 /// closed-form references (linear scheme, two-sided bound, no SI).
 
 #include <optional>
-#include <string>
-#include <vector>
 
 #include "modjscc/api/report.hpp"
 #include "modjscc/api/setting_request.hpp"
@@ -19,6 +17,7 @@ struct SdrRequest {
   Representative representative = Representative::lattice;
   bool normalize = false;            ///< rescale (alpha, beta) to E[A^2] = 1 first
   double relative_tolerance = 1e-9;  ///< in (1e-14, 1)
+  bool parallel = true;  ///< OpenMP inside the SDR (the result does not depend on it)
 
   void validate() const;
 };
@@ -37,17 +36,5 @@ SdrReport run_sdr(const SdrRequest& request);
 /// distortion (units of P_X), error_estimate, sdr_linear, sdr_two_sided, sdr_no_si; full adds
 /// relative_error_estimate, evaluations, panels and status.
 Json to_json(const SdrReport& report, Detail detail = Detail::standard);
-
-/// One request of a batch with the line of the file it came from.
-struct SdrBatchRow {
-  long line;
-  SdrRequest request;
-};
-
-/// Reads a CSV batch (header snr_db,px,pz,alpha,beta,delta[,representative]) and validates
-/// every row before any work, so a bad row costs nothing: errors carry "path:line: ". Columns
-/// missing from the header take their value from `defaults` (px, representative); normalize
-/// and the tolerance come from `defaults` too.
-std::vector<SdrBatchRow> read_sdr_batch(const std::string& path, const SdrRequest& defaults);
 
 }  // namespace modjscc::api

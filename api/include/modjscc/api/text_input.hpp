@@ -5,6 +5,7 @@
 /// invalid_parameter naming the field.
 
 #include <cstdint>
+#include <istream>
 #include <string>
 #include <vector>
 
@@ -34,8 +35,18 @@ void require_factor_range(const std::string& field, const simulate::FactorRange&
 std::vector<double> parse_grid(const std::string& field, const std::string& text, double lowest,
                                double highest);
 
-/// The comma-separated fields of one CSV line, each trimmed of blanks (a trailing comma gives a
-/// last empty field).
+/// The `separator`-separated fields of a text, each trimmed of blanks (a trailing separator
+/// gives a last empty field).
 std::vector<std::string> split_fields(const std::string& line, char separator = ',');
+
+/// The fields of one CSV line as RFC 4180 has them within a line: "quoted" fields may hold
+/// commas and "" for a quote; each field is unquoted and trimmed of blanks. Throws
+/// parameter_error for an unterminated quote.
+std::vector<std::string> csv_fields(const std::string& line);
+
+/// Reads one line (without its "\n" or "\r\n") of at most `longest` bytes into `line`; false at
+/// the end of the input. Throws parameter_error for a longer line, before reading it all (so a
+/// stream without line ends, such as /dev/zero, costs nothing).
+bool read_line(std::istream& in, std::string& line, std::size_t longest);
 
 }  // namespace modjscc::api
