@@ -51,17 +51,19 @@ std::string describe(const GridPoint& p) {
 // The best unit-power SDR on a theta x log-Delta grid.
 double brute_force_best(const GridPoint& p, int directions, int widths) {
   const EncoderSearchOptions box;
+  const double min_delta = modjscc::optimize::search_min_delta(setting_of(p), box);
   modjscc::quadrature::SdrOptions accurate;
   accurate.relative_tolerance = 1e-9;
   double best = 0;
   for (int i = 0; i < directions; ++i) {
     const double theta = pi * i / directions;
     for (int j = 0; j < widths; ++j) {
-      const double delta = box.min_delta * std::pow(box.max_delta / box.min_delta,
+      const double delta = min_delta * std::pow(box.max_delta / min_delta,
                                                     static_cast<double>(j) / (widths - 1));
       const ModuloEncoder direction(std::cos(theta), std::sin(theta), delta, p.representative);
       const double power = modjscc::quadrature::encoder_power(direction);
-      if (power < 1e-200) continue;  // a quantizer with one cell: it sends nothing
+      // Directions that send (almost) nothing: the search counts them as the SI alone.
+      if (power * ModuloEncoder::max_coefficient * ModuloEncoder::max_coefficient <= 1) continue;
       const ModuloEncoder unit = direction.scaled(1 / std::sqrt(power));
       best = std::max(best, modjscc::quadrature::sdr_modulo(unit, setting_of(p), accurate).sdr);
     }

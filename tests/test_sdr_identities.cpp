@@ -193,8 +193,10 @@ TEST(SdrInputs, InvalidSettingThrows) {
     EXPECT_THROW(Setting(1.0, 1.0, bad), std::invalid_argument) << bad;
   }
   EXPECT_THROW(Setting::from_snr_db(1.0, 1.0, nan), std::invalid_argument);
-  // A ratio that does not survive in double.
-  EXPECT_THROW(Setting(1e-300, 1e300, 1.0), std::invalid_argument);
+  // P_Z/P_X beyond +-300 dB: outside the engine's supported range.
+  EXPECT_THROW(Setting(1e-300, 1e300, 1.0), modjscc::outside_supported_range);
+  EXPECT_THROW(Setting(1.0, 1e-31, 1.0), modjscc::outside_supported_range);
+  EXPECT_NO_THROW(Setting(1.0, 1e-30, 1.0));
   EXPECT_THROW(modjscc::si_noise_ratio_from_correlation(1.0), std::invalid_argument);
   EXPECT_THROW(modjscc::si_noise_ratio_from_correlation(0.0), std::invalid_argument);
   EXPECT_NEAR(modjscc::si_noise_ratio_from_correlation(0.9), 0.19 / 0.81, 1e-15);

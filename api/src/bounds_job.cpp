@@ -3,8 +3,11 @@
 namespace modjscc::api {
 
 void BoundsRequest::validate() const {
-  control.validate();
   coefficients.validate();
+  if (coefficients.given())
+    control.validate();
+  else
+    require_optimizable(control);
 }
 
 optimize::ModuloSteadyState modulo_steady_state(const ControlSetup& setup, const SiModel& si,
@@ -20,13 +23,15 @@ BoundsReport run_bounds(const BoundsRequest& request) {
   request.validate();
   const ControlSetup setup = request.control.setup();
   const SiModel si = request.control.si();
-  return {setup,
-          si,
-          steady_state_riccati(setup.lambda(), setup.q(), setup.r()),
-          two_sided_steady_state(setup, si),
-          linear_steady_state(setup, si),
-          modulo_steady_state(setup, si, request.coefficients),
-          !request.coefficients.given()};
+  BoundsReport report{setup,
+                      si,
+                      steady_state_riccati(setup.lambda(), setup.q(), setup.r()),
+                      two_sided_steady_state(setup, si),
+                      linear_steady_state(setup, si),
+                      modulo_steady_state(setup, si, request.coefficients),
+                      !request.coefficients.given()};
+  require_finite_report(to_json(report, Detail::full), "bounds");
+  return report;
 }
 
 namespace {

@@ -20,7 +20,7 @@ std::optional<SteadyState> steady_state_if_any(Solve solve) {
 }  // namespace
 
 void HorizonRequest::validate() const {
-  control.validate();
+  require_optimizable(control);  // Scheme 3's coefficients are optimized
   if (!horizon) throw missing_parameter(parameter_name("horizon") + " is required");
   require_in_range("horizon", *horizon, 1, 20000);
 }
@@ -36,13 +36,15 @@ HorizonReport run_horizon(const HorizonRequest& request) {
   title << "lambda = " << setup.lambda() << ", sigma_W^2 = " << setup.sigma_w2()
         << ", SNR = " << to_db(setup.snr()) << " dB, q = " << setup.q() << ", r = " << setup.r()
         << ", " << si.describe() << ", " << choice_name(request.schedule) << " modulo coefficients";
-  return {setup,
-          si,
-          optimize::horizon_costs(setup, si, static_cast<int>(*request.horizon), request.schedule,
-                                  options),
-          steady_state_if_any([&] { return two_sided_steady_state(setup, si); }),
-          steady_state_if_any([&] { return linear_steady_state(setup, si); }),
-          title.str()};
+  HorizonReport report{setup,
+                       si,
+                       optimize::horizon_costs(setup, si, static_cast<int>(*request.horizon),
+                                               request.schedule, options),
+                       steady_state_if_any([&] { return two_sided_steady_state(setup, si); }),
+                       steady_state_if_any([&] { return linear_steady_state(setup, si); }),
+                       title.str()};
+  require_finite_report(to_json(report), "horizon");
+  return report;
 }
 
 Json to_json(const HorizonReport& report) {

@@ -5,11 +5,14 @@
 namespace modjscc::api {
 
 OptimizeReport run_optimize(const OptimizeRequest& request, bool parallel) {
+  request.validate();
   const Setting setting = request.setting.setting();
   optimize::EncoderSearchOptions options;
   options.representative = request.representative;
   options.parallel = parallel;
-  return {setting, optimize::optimize_encoder(setting, options)};
+  OptimizeReport report{setting, optimize::optimize_encoder(setting, options)};
+  require_finite_report(to_json(report, Detail::full), "optimize");
+  return report;
 }
 
 Json optimum_json(const optimize::EncoderSearchResult& result) {

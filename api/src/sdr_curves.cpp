@@ -3,6 +3,7 @@
 #include <exception>
 #include <sstream>
 
+#include "modjscc/api/report.hpp"
 #include "modjscc/api/setting_request.hpp"
 #include "modjscc/core/closed_forms.hpp"
 #include "modjscc/core/invalid_parameter.hpp"
@@ -66,11 +67,9 @@ void SdrCurvesRequest::validate() const {
   if (!pz && !si_correlation)
     throw missing_parameter(parameter_name("pz") + " or " + parameter_name("si_correlation") +
                             " (the SI quality) is required");
-  require_positive("px", px);
-  Setting(px, si_noise_power(px, pz, si_correlation), 1.0);
   if (snr_db.empty()) throw missing_parameter(parameter_name("snr_db") + " has no values");
-  for (double value : snr_db)
-    if (!(value >= -300 && value <= 300)) throw invalid_parameter("snr_db", value, "[-300, 300]");
+  for (double value : snr_db)  // the curves hold optimized encoders
+    require_optimizable(SettingRequest{value, std::nullopt, px, pz, si_correlation});
 }
 
 SdrCurvesReport run_sdr_curves(const SdrCurvesRequest& request,
@@ -93,6 +92,7 @@ SdrCurvesReport run_sdr_curves(const SdrCurvesRequest& request,
     if (progress) progress();
   }
   if (error) std::rethrow_exception(error);
+  require_finite_report(Json(report.rows), "plot sdr");
   std::ostringstream title;
   title.precision(6);
   title << request.title_prefix << "SDR vs SNR: P_X = " << base.px() << ", P_Z = " << base.pz()

@@ -11,20 +11,22 @@ void SdrRequest::validate() const {
   for (auto [value, name] : {std::pair{&alpha, "alpha"}, {&beta, "beta"}, {&delta, "delta"}})
     if (!*value) throw missing_parameter(parameter_name(name) + " is required");
   const ModuloEncoder encoder(*alpha, *beta, *delta, representative);
-  if (normalize) quadrature::scaled_to_unit_power(encoder);  // refuses one that sends nothing
-  require_open_interval("relative_tolerance", relative_tolerance, 1e-14, 1.0);
+  if (normalize) normalized(encoder);
+  require_closed_interval("relative_tolerance", relative_tolerance, 1e-13, 0.1);
 }
 
 SdrReport run_sdr(const SdrRequest& request) {
   request.validate();
   const Setting setting = request.setting.setting();
   ModuloEncoder encoder(*request.alpha, *request.beta, *request.delta, request.representative);
-  if (request.normalize) encoder = quadrature::scaled_to_unit_power(encoder);
+  if (request.normalize) encoder = normalized(encoder);
   quadrature::SdrOptions options;
   options.relative_tolerance = request.relative_tolerance;
   options.parallel = request.parallel;
-  return {setting, encoder, quadrature::encoder_power(encoder),
-          quadrature::sdr_modulo(encoder, setting, options)};
+  SdrReport report{setting, encoder, quadrature::encoder_power(encoder),
+                   quadrature::sdr_modulo(encoder, setting, options)};
+  require_finite_report(to_json(report, Detail::full), "sdr");
+  return report;
 }
 
 Json to_json(const SdrReport& report, Detail detail) {

@@ -24,24 +24,39 @@ void require_one_of(const std::optional<double>& first, const char* first_name,
                             ") is required");
 }
 
-// +-300 dB keeps every power ratio a normal double.
+// Powers within 1e+-300 stay normal doubles with room for their products; ratios within
+// +-300 dB keep every SDR a normal double.
+constexpr double lowest_power = 1e-300, highest_power = 1e300;
+constexpr double lowest_ratio = 1e-30, highest_ratio = 1e30;
+// The optimizer's range: beyond it one search takes more than seconds (the engine's cost
+// grows with the SNR and with fine partitions).
+constexpr double max_optimized_snr_db = 40, min_optimized_ratio = 1e-6;
+
 double snr_from_db(double snr_db) {
   if (!(std::abs(snr_db) <= 300)) throw invalid_parameter("snr_db", snr_db, "[-300, 300]");
   return from_db(snr_db);
+}
+
+double require_power(const char* name, double value) {
+  return require_closed_interval(name, value, lowest_power, highest_power);
 }
 
 }  // namespace
 
 double si_noise_power(double px, const std::optional<double>& pz,
                       const std::optional<double>& si_correlation) {
-  if (pz) return require_positive("pz", *pz);
+  if (pz) {
+    require_power("pz", *pz);
+    if (!(*pz / px >= lowest_ratio && *pz / px <= highest_ratio))
+      throw invalid_parameter("pz", *pz, "[1e-30, 1e30] x P_X (P_Z/P_X within +-300 dB)");
+    return *pz;
+  }
   require_open_interval("si_correlation", *si_correlation, 0.0, 1.0);
-  const double noise = px * si_noise_ratio_from_correlation(*si_correlation);
-  // rho_c so close to 1 that P_Z is no longer a normal double.
-  if (!(noise >= std::numeric_limits<double>::min() && std::isfinite(noise)))
+  const double ratio = si_noise_ratio_from_correlation(*si_correlation);
+  if (!(ratio >= lowest_ratio && ratio <= highest_ratio))
     throw invalid_parameter("si_correlation", *si_correlation,
-                            "(0, 1), with P_X (1 - rho_c^2)/rho_c^2 a normal double");
-  return noise;
+                            "(0, 1) with (1 - rho_c^2)/rho_c^2 in [1e-30, 1e30]");
+  return px * ratio;
 }
 
 double channel_snr(const std::optional<double>& snr_db, const std::optional<double>& snr) {
@@ -51,20 +66,42 @@ double channel_snr(const std::optional<double>& snr_db, const std::optional<doub
   return *snr;
 }
 
+void require_optimizable(const SettingRequest& request) {
+  request.validate();
+  if (request.snr_db && *request.snr_db > max_optimized_snr_db)
+    throw invalid_parameter("snr_db", *request.snr_db, "[-300, 40] when the encoder is optimized");
+  if (request.snr && *request.snr > from_db(max_optimized_snr_db))
+    throw invalid_parameter("snr", *request.snr, "[1e-30, 1e4] when the encoder is optimized");
+  const double ratio = si_noise_power(request.px, request.pz, request.si_correlation) / request.px;
+  if (ratio < min_optimized_ratio) {
+    if (request.pz)
+      throw invalid_parameter("pz", *request.pz,
+                              "[1e-6, 1e30] x P_X (P_X/P_Z up to 60 dB) when the encoder is "
+                              "optimized");
+    throw invalid_parameter("si_correlation", *request.si_correlation,
+                            "(0, 0.9999995] (P_X/P_Z up to 60 dB) when the encoder is optimized");
+  }
+}
+
 void SettingRequest::validate() const {
   require_one_of(snr_db, "snr_db", snr, "snr", "the SNR");
   require_one_of(pz, "pz", si_correlation, "si_correlation", "the SI quality");
   channel_snr(snr_db, snr);
-  require_positive("px", px);
-  const double noise = si_noise_power(px, pz, si_correlation);
-  if (!std::isfinite(noise / px) || !(noise / px > 0))
-    throw invalid_parameter(pz ? "pz" : "si_correlation", pz ? *pz : *si_correlation,
-                            "a value with P_Z/P_X a positive finite double");
+  require_power("px", px);
+  si_noise_power(px, pz, si_correlation);
 }
 
 Setting SettingRequest::setting() const {
   validate();
   return Setting(px, si_noise_power(px, pz, si_correlation), channel_snr(snr_db, snr));
+}
+
+ModuloEncoder normalized(const ModuloEncoder& encoder) {
+  if (!(quadrature::encoder_power(encoder) > 0))
+    throw conflicting_parameters("the given " + named("alpha") + " and " + named("beta") +
+                                 " send nothing (E[A^2] = 0): " + named("normalize") +
+                                 " cannot rescale them");
+  return quadrature::scaled_to_unit_power(encoder);
 }
 
 void CoefficientRequest::validate() const {
@@ -82,7 +119,7 @@ void CoefficientRequest::validate() const {
                               " go together (or none of them)");
   const ModuloEncoder encoder(*alpha, *beta, *delta, representative);
   if (normalize) {
-    quadrature::scaled_to_unit_power(encoder);  // refuses an encoder that sends nothing
+    normalized(encoder);
     return;
   }
   const double power = quadrature::encoder_power(encoder);
@@ -96,19 +133,41 @@ std::optional<ModuloEncoder> CoefficientRequest::encoder() const {
   validate();
   if (!given()) return std::nullopt;
   const ModuloEncoder encoder(*alpha, *beta, *delta, representative);
-  return normalize ? quadrature::scaled_to_unit_power(encoder) : encoder;
+  return normalize ? normalized(encoder) : encoder;
 }
 
 void ControlRequest::validate() const {
   if (sigma_z2 && si_correlation)
     throw conflicting_parameters(named("sigma_z2") + " and " + named("si_correlation") +
                                  " exclude each other: give one SI model");
-  require_finite("lambda", lambda);
-  require_positive("sigma_w2", sigma_w2);
+  require_closed_interval("lambda", lambda, -1e3, 1e3);
+  require_closed_interval("sigma_w2", sigma_w2, 1e-100, 1e100);
   snr_from_db(snr_db);
-  require_non_negative("q", q);
-  require_positive("r", r);
+  require_closed_interval("q", q, 0, 1e100);
+  require_closed_interval("r", r, 1e-100, 1e100);
+  if (sigma_z2) require_closed_interval("sigma_z2", *sigma_z2, 1e-100, 1e100);
+  if (si_correlation) si_noise_power(1.0, std::nullopt, si_correlation);
   si();
+}
+
+void require_optimizable(const ControlRequest& request) {
+  request.validate();
+  if (request.snr_db > max_optimized_snr_db)
+    throw invalid_parameter("snr_db", request.snr_db, "[-300, 40] when the encoder is optimized");
+  if (request.si_correlation &&
+      si_noise_ratio_from_correlation(*request.si_correlation) < min_optimized_ratio)
+    throw invalid_parameter("si_correlation", *request.si_correlation,
+                            "(0, 0.9999995] (P_X/P_Z up to 60 dB) when the encoder is optimized");
+  if (request.sigma_z2) {
+    // The SI ratio sigma_Z^2/P is smallest at the largest P the search meets: the linear
+    // scheme's fixed point (the modulo one lies below it).
+    const double largest_P = linear_steady_state(request.setup(), request.si()).P;
+    if (*request.sigma_z2 / largest_P < min_optimized_ratio)
+      throw invalid_parameter("sigma_z2", *request.sigma_z2,
+                              "[1e-6 P, 1e100] with P = " + format_number(largest_P) +
+                                  " the linear scheme's steady state (P/sigma_Z^2 up to 60 dB) "
+                                  "when the encoder is optimized");
+  }
 }
 
 ControlSetup ControlRequest::setup() const {

@@ -65,6 +65,9 @@ void SimulateRequest::validate() const {
   control.validate();
   coefficients.validate();
   require_read_options(*this);
+  const SensorCode code = encoder.value_or(SensorCode::modulo);
+  if (simulate::scheme_traits(*scheme, code).uses_modulo_code && !coefficients.given())
+    require_optimizable(control);  // the coefficients are optimized
   if (l_range) require_factor_range("l_range", *l_range);
   if (r_range) require_factor_range("r_range", *r_range);
   if (reference) require_finite("reference", *reference);
@@ -162,7 +165,9 @@ SimulateReport run_simulation(SimulationPlan plan, const SimulationHooks& hooks)
   plan.options.progress = nullptr;
   plan.options.checkpoint = nullptr;
   plan.options.resume.reset();
-  return {std::move(plan), std::move(result)};
+  SimulateReport report{std::move(plan), std::move(result)};
+  require_finite_report(to_json(report, Detail::full), "simulate");
+  return report;
 }
 
 Json to_json(const SimulateReport& report, Detail detail) {

@@ -12,9 +12,11 @@ void TableRequest::validate() const {
   for (auto [grid, name] :
        {std::pair{&snr_db, "snr_db"}, std::pair{&px_over_pz_db, "px_over_pz_db"}}) {
     if (grid->empty()) throw missing_parameter(parameter_name(name) + " has no values");
-    // +-300 dB keeps every power ratio a normal double.
+    // The optimizer's range (require_optimizable).
+    const double highest = grid == &snr_db ? 40 : 60;
     for (double value : *grid)
-      if (!(value >= -300 && value <= 300)) throw invalid_parameter(name, value, "[-300, 300]");
+      if (!(value >= -300 && value <= highest))
+        throw invalid_parameter(name, value, "[-300, " + format_number(highest) + "]");
   }
   if (snr_db.size() > max_points / px_over_pz_db.size())
     throw conflicting_parameters(
@@ -54,7 +56,9 @@ Json table_row(const TableRequest& request, const TablePoint& point) {
   optimize::EncoderSearchOptions options;
   options.representative = request.representative;
   options.parallel = false;  // the points run in parallel instead
-  return row_of(point, setting, optimize::optimize_encoder(setting, options));
+  Json row = row_of(point, setting, optimize::optimize_encoder(setting, options));
+  require_finite_report(row, "table");
+  return row;
 }
 
 std::vector<std::string> table_columns() {

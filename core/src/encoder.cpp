@@ -22,14 +22,20 @@ double modulo(double x, double delta) {
 }
 
 ModuloEncoder::ModuloEncoder(double alpha, double beta, double delta, Representative representative)
-    : alpha_(require_finite("alpha", alpha)),
-      beta_(require_finite("beta", beta)),
+    : alpha_(require_closed_interval("alpha", alpha, -max_coefficient, max_coefficient)),
+      beta_(require_closed_interval("beta", beta, -max_coefficient, max_coefficient)),
       delta_(require_positive("delta", delta)),
       representative_(representative) {}
 
 long ModuloEncoder::cell_index(double x) const {
+  const double cell = std::nearbyint(require_finite("x", x) / delta_);
+  // Beyond 2^52 cells x/Delta has no fractional part left: the residual is not representable.
+  if (!(std::abs(cell) < 0x1p52))
+    throw outside_supported_range("x = " + format_number(x) + " lies " + format_number(cell) +
+                                  " cells of width " + format_number(delta_) +
+                                  " out: beyond 2^52 cells the modulo residual is lost");
   // round-half-to-even matches [x]_Delta = x - Delta*round(x/Delta) at the (measure-zero) ends.
-  return static_cast<long>(std::nearbyint(x / delta_));
+  return static_cast<long>(cell);
 }
 
 double ModuloEncoder::representative_point(long k) const {

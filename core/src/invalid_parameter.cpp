@@ -129,6 +129,13 @@ double require_open_interval(const std::string& name, double value, double low, 
   return value;
 }
 
+double require_closed_interval(const std::string& name, double value, double low, double high) {
+  if (!(std::isfinite(value) && value >= low && value <= high))
+    throw invalid_parameter(name, value,
+                            "[" + format_number(low) + ", " + format_number(high) + "]");
+  return value;
+}
+
 long require_in_range(const std::string& name, long value, long low, long high) {
   if (value < low || value > high)
     throw invalid_parameter(name, static_cast<double>(value),

@@ -23,8 +23,10 @@ Setting::Setting(double px, double pz, double snr)
     : px_(require_positive("px", px)),
       pz_(require_positive("pz", pz)),
       snr_(require_positive("snr", snr)) {
-  if (!std::isfinite(pz_ / px_) || pz_ / px_ == 0.0)
-    throw invalid_parameter("pz/px", pz_ / px_, "(0, inf), representable");
+  // +-300 dB keeps every SDR of the setting a normal double.
+  if (!(pz_ / px_ >= 1e-30 && pz_ / px_ <= 1e30))
+    throw outside_supported_range("P_Z/P_X = " + format_number(pz_ / px_) +
+                                  " is outside the supported range [1e-30, 1e30]");
 }
 
 Setting Setting::from_snr_db(double px, double pz, double snr_db) {

@@ -42,6 +42,8 @@ std::string to_string(SearchStatus status) {
       return "roundoff_limited";
     case SearchStatus::max_evaluations:
       return "max_evaluations";
+    case SearchStatus::search_bound:
+      return "search_bound";
     case SearchStatus::failed:
       break;
   }
@@ -67,6 +69,8 @@ class UnitPowerObjective {
   UnitPowerObjective(const Setting& setting, const EncoderSearchOptions& options)
       : setting_(setting), options_(options) {}
 
+  const EncoderSearchOptions& options() const { return options_; }
+
   ModuloEncoder direction_at(Point p) const {
     return ModuloEncoder(std::cos(p.theta), std::sin(p.theta), std::exp(p.log_delta),
                          options_.representative);
@@ -79,13 +83,21 @@ class UnitPowerObjective {
     ++evaluations_;
     // A pure quantizer (beta = 0) whose central cell holds the whole source sends nothing at
     // any power: the decoder has the SI alone.
+    // Directions of almost no power (needing a gain beyond the encoder's 1e6) send almost
+    // nothing too: the SI alone is their value.
     const ModuloEncoder direction = direction_at(p);
     const double power = quadrature::encoder_power(direction);
-    const double value =
-        power < 1e-200 ? std::log(1 + 1 / setting_.si_noise_ratio())
-                       : std::log(quadrature::sdr_modulo(direction.scaled(1.0 / std::sqrt(power)),
-                                                         setting_, sdr_options)
-                                      .sdr);
+    const double si_alone = std::log(1 + 1 / setting_.si_noise_ratio());
+    double value = si_alone;
+    if (power * ModuloEncoder::max_coefficient * ModuloEncoder::max_coefficient > 1) {
+      try {
+        value = std::log(
+            quadrature::sdr_modulo(direction.scaled(1.0 / std::sqrt(power)), setting_, sdr_options)
+                .sdr);
+      } catch (const outside_supported_range&) {
+        value = -1;  // more cells in play than the engine integrates: below any real SDR
+      }
+    }
     history_.push_back({p, value});
     if (value > best_.log_sdr) best_ = {p, value};
     return value;
@@ -114,7 +126,7 @@ struct StageOutcome {
 StageOutcome run_stage(nlopt::algorithm algorithm, UnitPowerObjective& objective, Point start,
                        double tolerance, int evaluations, const EncoderSearchOptions& options) {
   nlopt::opt opt(algorithm, 2);
-  opt.set_lower_bounds({0.0, std::log(options.min_delta)});
+  opt.set_lower_bounds({0.0, std::log(objective.options().min_delta)});
   opt.set_upper_bounds({pi, std::log(options.max_delta)});
   opt.set_maxeval(evaluations);
   struct Context {
@@ -190,8 +202,9 @@ std::vector<Point> distinct_leaders(std::vector<Evaluated> history, std::size_t 
 }
 
 void validate(const EncoderSearchOptions& options) {
-  require_positive("min_delta", options.min_delta);
-  require_open_interval("max_delta", options.max_delta, options.min_delta, 1e6);
+  if (!std::isnan(options.min_delta)) require_positive("min_delta", options.min_delta);
+  require_open_interval("max_delta", options.max_delta,
+                        std::isnan(options.min_delta) ? 0.1 : options.min_delta, 1e6);
   if (options.global_evaluations < 10)
     throw invalid_parameter("global_evaluations", options.global_evaluations, "[10, inf)");
   if (options.polish_starts < 1)
@@ -263,10 +276,27 @@ void prefer_linear_when_no_better(const Setting& setting, const EncoderSearchOpt
   result.message = "no modulo encoder beats the linear scheme here: it is the optimum";
 }
 
+// A best point on the lower Delta bound may have a better one beyond it: the status says so.
+void flag_search_bound(const EncoderSearchOptions& options, EncoderSearchResult& result) {
+  if (result.status == SearchStatus::failed || result.alpha == result.beta ||
+      result.delta > options.min_delta * (1 + 1e-6))
+    return;
+  result.status = SearchStatus::search_bound;
+  result.message = "the best point lies on the search's lower bound Delta = " +
+                   format_number(options.min_delta) +
+                   ": a smaller Delta may do better (set EncoderSearchOptions::min_delta)";
+}
+
 }  // namespace
 
-EncoderSearchResult optimize_encoder(const Setting& setting, const EncoderSearchOptions& options) {
-  validate(options);
+double search_min_delta(const Setting& setting, const EncoderSearchOptions& options) {
+  if (!std::isnan(options.min_delta)) return options.min_delta;
+  return std::max(1e-4, std::min(0.1, 4 * std::sqrt(setting.si_noise_ratio())));
+}
+
+namespace {
+
+EncoderSearchResult search(const Setting& setting, const EncoderSearchOptions& options) {
   const auto started = std::chrono::steady_clock::now();
   nlopt::srand(20261213);  // DIRECT-L and BOBYQA draw no random numbers; seeded all the same
 
@@ -286,11 +316,24 @@ EncoderSearchResult optimize_encoder(const Setting& setting, const EncoderSearch
     result.message = "no point was evaluated";
   }
   prefer_linear_when_no_better(setting, options, result);
+  flag_search_bound(options, result);
   if (result.message.empty()) result.message = "the local polish met its tolerances";
   result.evaluations = objective.evaluations() + 1;
   result.seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   return result;
+}
+
+}  // namespace
+
+EncoderSearchResult optimize_encoder(const Setting& setting, const EncoderSearchOptions& options) {
+  validate(options);
+  EncoderSearchOptions resolved = options;
+  resolved.min_delta = search_min_delta(setting, options);
+  if (!(resolved.min_delta < resolved.max_delta))
+    throw invalid_parameter("min_delta", resolved.min_delta,
+                            "(0, " + format_number(resolved.max_delta) + ")");
+  return search(setting, resolved);
 }
 
 }  // namespace modjscc::optimize

@@ -21,10 +21,14 @@ double sdr_kochman_zamir_linear_decoder(double delta, double gamma, const Settin
   const double var_y = 1.0 + s2, var_u = sigma2 + gamma * gamma * s2, cov_yu = -gamma * s2;
   const double det = var_y * var_u - cov_yu * cov_yu;
   const double a = var_u / det, b = -cov_yu / det;  // (a, b) = Sigma^{-1} (Cov(Xn,Yn), 0)
-  // Moments of the folded [U]_L, L = 2 delta, over the cells k L +- L/2 (out to 40 sd).
+  // Moments of the folded [U]_L, L = 2 delta, over the cells k L +- L/2 (out to 40 sd). Once U
+  // spreads over many periods, [U] is uniform and E[[U]^2] = E[U [U]] = L^2/12 up to terms of
+  // order exp(-2 pi^2 sd^2 / L^2) (Poisson summation): below 1e-500 beyond 8 periods per sd,
+  // where summing the cells would cost sd/L terms (1e16 at SNR -300 dB).
   const double period = 2.0 * delta, sd = std::sqrt(var_u);
-  const long reach = static_cast<long>(std::ceil(40.0 * sd / period)) + 1;
-  double folded_square = 0, folded_times_u = 0;
+  double folded_square = period * period / 12, folded_times_u = folded_square;
+  const long reach = sd > 8 * period ? -1 : static_cast<long>(std::ceil(40.0 * sd / period)) + 1;
+  if (reach >= 0) folded_square = folded_times_u = 0;
   for (long k = -reach; k <= reach; ++k) {
     const double centre = static_cast<double>(k) * period;
     const auto t =

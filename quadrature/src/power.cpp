@@ -1,5 +1,6 @@
 #include "modjscc/quadrature/power.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "modjscc/core/invalid_parameter.hpp"
@@ -39,7 +40,13 @@ ModuloEncoder scaled_to_unit_power(const ModuloEncoder& encoder) {
   const double power = encoder_power(encoder);
   if (!(power > 0))
     throw invalid_parameter("power", power, "(0, inf): an encoder that sends nothing");
-  return capped_at_unit_power(encoder.scaled(1.0 / std::sqrt(power)));
+  const double gain = 1.0 / std::sqrt(power);
+  if (gain * std::max(std::abs(encoder.alpha()), std::abs(encoder.beta())) >
+      ModuloEncoder::max_coefficient)
+    throw outside_supported_range(
+        "E[A^2] = " + format_number(power) + " needs a gain of " + format_number(gain) +
+        " to reach unit power, beyond coefficients of 1e6: outside the supported range");
+  return capped_at_unit_power(encoder.scaled(gain));
 }
 
 }  // namespace modjscc::quadrature

@@ -52,6 +52,9 @@ constexpr double source_support = 10.5;  // cells meeting [-10.5, 10.5] are inte
 constexpr double activity_width = 10.0;  // a cell is active while m_k is within 10 sd of it
 constexpr double gaussian_reach = 12.0;  // ... and e - kappa c_k within 12 sd of 0
 constexpr long max_cells = 20000;
+// Cells whose posteriors overlap at one e: the inner integral's cost grows with their number
+// (and the outer's breakpoints with it). 450 keeps one SDR within about a second at any SNR.
+constexpr std::size_t max_active_cells = 450;
 constexpr double log_2pi = 1.83787706640934548356;
 
 struct CellTerms {
@@ -79,6 +82,7 @@ class DistortionIntegrand {
       const double to = std::min(gain_ * (cell.upper + activity_width * sd_), reach) + shift;
       if (from < to) cells_.push_back({cell.offset, cell.lower, cell.upper, from, to});
     }
+    require_few_active_cells(encoder, s2, sigma2);
   }
 
   /// Accuracy of each inner integral: relative to its own value, and absolute (in units of the
@@ -104,10 +108,14 @@ class DistortionIntegrand {
     }
     points.push_back(from);
     points.push_back(to);
-    const double max_width = 2.0 * std::sqrt(gain_);
-    const auto pieces = static_cast<long>(std::ceil((to - from) / max_width));
-    for (long i = 1; i < pieces; ++i)
-      points.push_back(from + (to - from) * static_cast<double>(i) / static_cast<double>(pieces));
+    // Pieces of at most 2 sqrt(gain) over the e-range. Where the cells' offsets set their
+    // active ranges far apart (|alpha - beta| large), pieces across the empty gaps between them
+    // would grow without bound: then each range gets pieces of its own.
+    if ((to - from) / (2.0 * std::sqrt(gain_)) <= 4096) {
+      split_into_pieces(from, to, points);
+    } else {
+      for (const auto& [begin, end] : active_ranges()) split_into_pieces(begin, end, points);
+    }
     std::sort(points.begin(), points.end());
     // Transitions closer than a few widths share one breakpoint. Fine partitions (strong SI)
     // switch many cells within a few widths of each other: a breakpoint each would force
@@ -159,6 +167,53 @@ class DistortionIntegrand {
   }
 
  private:
+  // The e-ranges where some cell is active, in increasing order, overlapping ones merged.
+  std::vector<std::pair<double, double>> active_ranges() const {
+    std::vector<std::pair<double, double>> ranges;
+    for (const auto& cell : cells_) ranges.emplace_back(cell.active_from, cell.active_to);
+    std::sort(ranges.begin(), ranges.end());
+    std::vector<std::pair<double, double>> merged;
+    for (const auto& range : ranges) {
+      if (!merged.empty() && range.first <= merged.back().second)
+        merged.back().second = std::max(merged.back().second, range.second);
+      else
+        merged.push_back(range);
+    }
+    return merged;
+  }
+
+  // Interior points splitting [from, to] into equal pieces no wider than 2 sqrt(gain).
+  void split_into_pieces(double from, double to, std::vector<double>& points) const {
+    const double max_width = 2.0 * std::sqrt(gain_);
+    const auto pieces = static_cast<long>(std::ceil((to - from) / max_width));
+    for (long i = 1; i < pieces; ++i)
+      points.push_back(from + (to - from) * static_cast<double>(i) / static_cast<double>(pieces));
+  }
+
+  // The most cells active at one e (a sweep over their ranges), refused beyond the limit.
+  void require_few_active_cells(const ModuloEncoder& encoder, double s2, double sigma2) const {
+    std::vector<std::pair<double, int>> events;
+    for (const auto& cell : cells_) {
+      events.emplace_back(cell.active_from, 1);
+      events.emplace_back(cell.active_to, -1);
+    }
+    std::sort(events.begin(), events.end(), [](const auto& a, const auto& b) {
+      return a.first < b.first || (a.first == b.first && a.second > b.second);
+    });
+    std::size_t active = 0, peak = 0;
+    for (const auto& event : events) {
+      active = static_cast<std::size_t>(static_cast<long>(active) + event.second);
+      peak = std::max(peak, active);
+    }
+    if (peak > max_active_cells)
+      throw outside_supported_range(
+          "delta = " + format_number(encoder.delta()) + " leaves " + std::to_string(peak) +
+          " cells in play at once at P_Z/P_X = " + format_number(s2) +
+          " and SNR = " + format_number(1 / sigma2) + " (the engine integrates up to " +
+          std::to_string(max_active_cells) +
+          "): outside supported range; a wider delta or stronger SI is within it");
+  }
+
   // The buffers of one thread, on cache lines of their own: a team of at most
   // omp_get_max_threads() threads (no num_threads clause) evaluates the integrand.
   struct alignas(64) Scratch {

@@ -12,7 +12,8 @@ struct OptimizeRequest {
   SettingRequest setting;
   Representative representative = Representative::lattice;
 
-  void validate() const { setting.validate(); }
+  /// The setting within the optimizer's range (require_optimizable).
+  void validate() const { require_optimizable(setting); }
 };
 
 struct OptimizeReport {

@@ -16,7 +16,7 @@ namespace modjscc::api {
 struct SdrCurvesRequest {
   double px = 1.0;
   std::optional<double> pz, si_correlation;  ///< one of them
-  std::vector<double> snr_db;                ///< the SNR grid in dB, values in [-300, 300]
+  std::vector<double> snr_db;                ///< the SNR grid in dB, values in [-300, 40]
   std::string title_prefix;                  ///< e.g. "Paper's Fig. 2 (rho_c = 0.9): "
 
   void validate() const;

@@ -16,8 +16,8 @@ struct SdrRequest {
   std::optional<double> alpha, beta, delta;  ///< required
   Representative representative = Representative::lattice;
   bool normalize = false;            ///< rescale (alpha, beta) to E[A^2] = 1 first
-  double relative_tolerance = 1e-9;  ///< in (1e-14, 1)
-  bool parallel = true;  ///< OpenMP inside the SDR (the result does not depend on it)
+  double relative_tolerance = 1e-9;  ///< in [1e-13, 0.1] (below, roundoff limits the engine)
+  bool parallel = true;              ///< OpenMP inside the SDR (the result does not depend on it)
 
   void validate() const;
 };

@@ -16,7 +16,7 @@ namespace modjscc::api {
 struct SettingRequest {
   std::optional<double> snr_db;          ///< SNR in dB, in [-300, 300]; or
   std::optional<double> snr;             ///< SNR, linear, in [1e-30, 1e30]
-  double px = 1.0;                       ///< source power P_X > 0
+  double px = 1.0;                       ///< source power P_X in [1e-300, 1e300]
   std::optional<double> pz;              ///< SI noise power P_Z > 0; or
   std::optional<double> si_correlation;  ///< rho_c in (0, 1): P_Z = P_X (1 - rho_c^2)/rho_c^2
 
@@ -31,7 +31,9 @@ struct SettingRequest {
 /// The channel SNR (linear) from snr_db or snr, exactly one of them; validated.
 double channel_snr(const std::optional<double>& snr_db, const std::optional<double>& snr);
 
-/// P_Z from pz, or from si_correlation and px; validated (names the field given).
+/// P_Z from pz, or from si_correlation and px; validated (names the field given): P_Z in
+/// [1e-300, 1e300] and P_Z/P_X in [1e-30, 1e30].
+
 double si_noise_power(double px, const std::optional<double>& pz,
                       const std::optional<double>& si_correlation);
 
@@ -52,7 +54,8 @@ struct CoefficientRequest {
 };
 
 /// A control setup (paper's Fig. 3 defaults) and its SI model: sigma_z2 (model a) or
-/// si_correlation (model b, 0.9 when neither is given).
+/// si_correlation (model b, 0.9 when neither is given). Ranges: |lambda| <= 1e3, sigma_w2, r and
+/// sigma_z2 in [1e-100, 1e100], q in [0, 1e100], snr_db in [-300, 300].
 struct ControlRequest {
   double lambda = 2, sigma_w2 = 1, snr_db = 6, q = 5, r = 1;
   std::optional<double> sigma_z2, si_correlation;
@@ -61,5 +64,15 @@ struct ControlRequest {
   ControlSetup setup() const;
   SiModel si() const;
 };
+
+/// `encoder` rescaled to E[A^2] = 1 (what normalize asks); conflicting_parameters naming alpha,
+/// beta and normalize for an encoder that sends nothing.
+ModuloEncoder normalized(const ModuloEncoder& encoder);
+
+/// Refuses what the optimizer does not support (an SNR above 40 dB, P_X/P_Z above 60 dB; for
+/// model (a), P/sigma_Z^2 above 60 dB at the linear scheme's steady state): one search would
+/// take more than seconds. Validates the request first.
+void require_optimizable(const SettingRequest& request);
+void require_optimizable(const ControlRequest& request);
 
 }  // namespace modjscc::api

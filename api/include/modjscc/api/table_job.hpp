@@ -14,8 +14,8 @@
 namespace modjscc::api {
 
 struct TableRequest {
-  std::vector<double> snr_db;         ///< SNR grid in dB, values in [-300, 300]
-  std::vector<double> px_over_pz_db;  ///< SI quality grid P_X/P_Z in dB, in [-300, 300]
+  std::vector<double> snr_db;         ///< SNR grid in dB, values in [-300, 40]
+  std::vector<double> px_over_pz_db;  ///< SI quality grid P_X/P_Z in dB, in [-300, 60]
   Representative representative = Representative::lattice;
 
   /// At most this many points (refused before any work or allocation).

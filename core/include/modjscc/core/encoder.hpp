@@ -31,10 +31,12 @@ struct Cell {
 };
 
 /// The modulo encoder on the normalized source. Validated on construction:
-/// alpha, beta finite, delta > 0 and finite.
+/// |alpha|, |beta| <= 1e6 (a gain of 1e6 is 120 dB above unit power) and 0 < delta finite.
 class ModuloEncoder {
  public:
-  /// Throws invalid_parameter unless alpha, beta are finite and delta > 0 is finite.
+  /// The largest |alpha| and |beta|.
+  static constexpr double max_coefficient = 1e6;
+  /// Throws invalid_parameter unless |alpha|, |beta| <= 1e6 and delta > 0 is finite.
   ModuloEncoder(double alpha, double beta, double delta,
                 Representative representative = Representative::lattice);
 
@@ -44,7 +46,8 @@ class ModuloEncoder {
   /// The cells' representative points t_k.
   Representative representative() const noexcept { return representative_; }
 
-  /// Coset (cell) index k(x) = round(x/Delta).
+  /// Coset (cell) index k(x) = round(x/Delta). Throws invalid_parameter for a non-finite x and
+  /// outside_supported_range beyond 2^52 cells.
   long cell_index(double x) const;
   /// Lower end (k - 1/2)*Delta of cell k.
   double cell_lower(long k) const noexcept { return (static_cast<double>(k) - 0.5) * delta_; }
@@ -54,7 +57,7 @@ class ModuloEncoder {
   double representative_point(long k) const;
   /// The affine offset c_k = (alpha - beta)*t_k, so that f(x) = c_k + beta*x on cell k.
   double offset(long k) const { return (alpha_ - beta_) * representative_point(k); }
-  /// f(x) on the normalized source.
+  /// f(x) on the normalized source (the errors of cell_index()).
   double operator()(double x) const { return offset(cell_index(x)) + beta_ * x; }
 
   /// The cells that meet [lower, upper], in increasing order of index. Throws

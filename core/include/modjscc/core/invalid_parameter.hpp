@@ -101,6 +101,8 @@ double require_positive(const std::string& name, double value);
 double require_non_negative(const std::string& name, double value);
 /// Throws invalid_parameter unless `low < value < high` (open interval) and finite.
 double require_open_interval(const std::string& name, double value, double low, double high);
+/// Throws invalid_parameter unless `low <= value <= high` and finite.
+double require_closed_interval(const std::string& name, double value, double low, double high);
 /// Throws invalid_parameter unless `low <= value <= high` (closed interval).
 long require_in_range(const std::string& name, long value, long low, long high);
 

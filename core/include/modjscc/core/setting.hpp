@@ -13,7 +13,8 @@ double to_db(double ratio);
 /// Y = rho_c*Xn + sqrt(1 - rho_c^2)*N'  is  P_Z/P_X = (1 - rho_c^2)/rho_c^2. rho_c in (0, 1).
 double si_noise_ratio_from_correlation(double rho_c);
 
-/// A validated setting: P_X > 0, P_Z > 0, SNR > 0 (linear), all finite.
+/// A validated setting: P_X > 0, P_Z > 0, SNR > 0 (linear), all finite, and P_Z/P_X in
+/// [1e-30, 1e30] (outside_supported_range otherwise).
 class Setting {
  public:
   /// Source power P_X, SI noise power P_Z and SNR (linear), each finite and > 0 (else

@@ -3,6 +3,7 @@
 /// The power-constrained optimum of the modulo encoder: maximize the SDR of f_{alpha,beta,Delta}
 /// with the MMSE decoder over (alpha, beta, Delta) subject to E[A^2] <= 1.
 
+#include <limits>
 #include <string>
 
 #include "modjscc/core/encoder.hpp"
@@ -14,9 +15,10 @@ namespace modjscc::optimize {
 struct EncoderSearchOptions {
   Representative representative = Representative::lattice;
   /// The search box for Delta. Above ~25 every cell but the central one is beyond |x| = 12, so
-  /// the encoder is linear (reached at any Delta by alpha = beta); the lower end keeps the cell
-  /// count, and the cost of one SDR, bounded.
-  double min_delta = 0.1;
+  /// the encoder is linear (reached at any Delta by alpha = beta). The lower end follows the SI:
+  /// the optimum's cells shrink with the SI noise sqrt(P_Z/P_X), so NaN (the default) means
+  /// min(0.1, 4 sqrt(P_Z/P_X)), at least 1e-4 (search_min_delta()).
+  double min_delta = std::numeric_limits<double>::quiet_NaN();
   double max_delta = 25.0;
   /// Budgets of SDR evaluations for the global stage and for each local polish.
   int global_evaluations = 160;
@@ -38,6 +40,7 @@ enum class SearchStatus {
   converged,         ///< the local polish met its tolerances
   roundoff_limited,  ///< the polish stopped on roundoff; its best point is reported
   max_evaluations,   ///< a budget ran out; the best point found is reported
+  search_bound,      ///< the best point lies on the search's lower Delta bound (see message)
   failed,            ///< no usable point (the message says why)
 };
 
@@ -59,6 +62,10 @@ struct EncoderSearchResult {
   /// The optimum as an encoder.
   ModuloEncoder encoder() const { return ModuloEncoder(alpha, beta, delta, representative); }
 };
+
+/// The search's lower Delta bound in `setting`: options.min_delta, or when it is NaN
+/// min(0.1, 4 sqrt(P_Z/P_X)) clamped to at least 1e-4.
+double search_min_delta(const Setting& setting, const EncoderSearchOptions& options);
 
 /// Maximizes the SDR over (alpha, beta, Delta) with E[A^2] <= 1 in `setting`. Deterministic:
 /// the same input gives the same result for any thread count. Throws invalid_parameter for bad
