@@ -20,7 +20,7 @@ struct SdrFlags {
   bool json = false, quiet = false;
 };
 
-std::string summary(const api::Json& r, bool si_from_correlation) {
+std::string summary(const api::Json& r, const std::string& status, bool si_from_correlation) {
   auto num = [&](const char* key) { return r.at(key).get<double>(); };
   std::ostringstream out;
   out.precision(10);
@@ -37,6 +37,9 @@ std::string summary(const api::Json& r, bool si_from_correlation) {
       << "\n"
       << "  SDR             " << num("sdr") << "  (" << num("sdr_db")
       << " dB), error <= " << num("error_estimate") << "\n"
+      << (status == "converged"
+              ? ""
+              : "  integration     " + status + " (the error estimate above is what was reached)\n")
       << "  distortion      " << num("distortion") << "\n"
       << "  linear scheme   " << num("sdr_linear") << "  (" << to_db(num("sdr_linear")) << " dB)\n"
       << "  two-sided bound " << num("sdr_two_sided") << "  (" << to_db(num("sdr_two_sided"))
@@ -71,10 +74,11 @@ void run_batch(const SdrFlags& flags) {
 void run_sdr(const SdrFlags& flags) {
   if (!flags.out.empty()) check_output_file("out", flags.out);  // before any work
   if (!flags.input.empty()) return run_batch(flags);
-  const api::Json record = api::to_json(api::run_sdr(flags.request));
-  const std::string text = flags.json
-                               ? json17(record) + "\n"
-                               : summary(record, flags.request.setting.si_from_correlation());
+  const api::SdrReport report = api::run_sdr(flags.request);
+  const api::Json record = api::to_json(report);
+  const std::string text = flags.json ? json17(record) + "\n"
+                                      : summary(record, quadrature::to_string(report.result.status),
+                                                flags.request.setting.si_from_correlation());
   if (flags.out.empty())
     write_stdout(text);
   else

@@ -211,9 +211,9 @@ void validate(const EncoderSearchOptions& options) {
     throw invalid_parameter("polish_starts", options.polish_starts, "[1, inf)");
   if (options.local_evaluations < 10)
     throw invalid_parameter("local_evaluations", options.local_evaluations, "[10, inf)");
-  require_open_interval("search_tolerance", options.search_tolerance, 1e-14, 1e-2);
-  require_open_interval("polish_tolerance", options.polish_tolerance, 1e-14, 1e-2);
-  require_open_interval("final_tolerance", options.final_tolerance, 1e-14, 1e-2);
+  require_open_interval("search_tolerance", options.search_tolerance, 1e-13, 1e-2);
+  require_open_interval("polish_tolerance", options.polish_tolerance, 1e-13, 1e-2);
+  require_open_interval("final_tolerance", options.final_tolerance, 1e-13, 1e-2);
 }
 
 // The global stage ranked points on a cheaper SDR: polishes the leaders on the accurate one.

@@ -54,6 +54,13 @@ std::uint64_t seed_argument(const py::handle& value) {
       "seed", std::string(py::str(py::int_(py::reinterpret_borrow<py::object>(value)))));
 }
 
+bool bool_argument(const char* keyword, const py::handle& value) {
+  if (PyBool_Check(value.ptr())) return value.ptr() == Py_True;
+  if (py::isinstance(value, py::module_::import("numpy").attr("bool_")))
+    return py::cast<bool>(value);
+  wrong_type(keyword, "True or False", value);
+}
+
 std::string text_argument(const char* keyword, const py::handle& value) {
   if (!py::isinstance<py::str>(value)) wrong_type(keyword, "a str", value);
   return py::cast<std::string>(value);

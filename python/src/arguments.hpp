@@ -39,6 +39,8 @@ std::optional<double> optional_real(const char* keyword, const py::handle& value
 long integer_argument(const char* keyword, const py::handle& value);
 /// A seed: an int in [0, 2^64 - 1] (the request layer's parser words the refusal).
 std::uint64_t seed_argument(const py::handle& value);
+/// A bool argument (True, False or a numpy bool); TypeError naming it otherwise.
+bool bool_argument(const char* keyword, const py::handle& value);
 /// A text argument; TypeError naming it otherwise.
 std::string text_argument(const char* keyword, const py::handle& value);
 

@@ -26,6 +26,13 @@ double snr_argument(const py::object& snr_db, const py::object& snr) {
   return api::channel_snr(optional_real("snr_db", snr_db), optional_real("snr", snr));
 }
 
+// The encoder of a codec's constructor.
+ModuloEncoder encoder_argument(const py::object& alpha, const py::object& beta,
+                               const py::object& delta, const py::object& representative) {
+  return ModuloEncoder(real_argument("alpha", alpha), real_argument("beta", beta),
+                       real_argument("delta", delta), representative_argument(representative));
+}
+
 // The properties every modulo codec shares: its encoder's coefficients and power.
 template <class Codec>
 py::class_<Codec>& add_encoder_properties(py::class_<Codec>& codec) {
@@ -132,10 +139,10 @@ ModuloController(alpha, beta, delta, snr_db=None, representative="lattice", *, s
   snr_db   channel SNR in dB (converted by modjscc::from_db, as the CLI does), or
   snr      the channel SNR as a linear power ratio instead
 )doc")
-          .def(py::init([](double alpha, double beta, double delta, const py::object& snr_db,
-                           const py::object& rep, const py::object& snr) {
-                 const ModuloEncoder encoder(alpha, beta, delta, representative_argument(rep));
-                 return simulate::ModuloController(encoder, snr_argument(snr_db, snr));
+          .def(py::init([](const py::object& alpha, const py::object& beta, const py::object& delta,
+                           const py::object& snr_db, const py::object& rep, const py::object& snr) {
+                 return simulate::ModuloController(encoder_argument(alpha, beta, delta, rep),
+                                                   snr_argument(snr_db, snr));
                }),
                "alpha"_a, "beta"_a, "delta"_a, "snr_db"_a = py::none(),
                "representative"_a = "lattice", py::kw_only(), "snr"_a = py::none())

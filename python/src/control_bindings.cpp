@@ -19,11 +19,12 @@ using namespace pybind11::literals;
 py::object bounds(const py::object& lambda, const py::object& sigma_w2, const py::object& snr_db,
                   const py::object& q, const py::object& r, const py::object& sigma_z2,
                   const py::object& si_correlation, const py::object& alpha, const py::object& beta,
-                  const py::object& delta, const py::object& representative, bool normalize) {
+                  const py::object& delta, const py::object& representative,
+                  const py::object& normalize) {
   using R = api::BoundsRequest;
   api::BoundsRequest base;
   base.coefficients.representative = representative_argument(representative);
-  base.coefficients.normalize = normalize;
+  base.coefficients.normalize = bool_argument("normalize", normalize);
   const RequestBroadcast<R, 10> in({{
       {"lambda_", lambda, [](R& b, double v) { b.control.lambda = v; }},
       {"sigma_w2", sigma_w2, [](R& b, double v) { b.control.sigma_w2 = v; }},
@@ -98,7 +99,7 @@ py::object simulate_scheme(const py::object& scheme, const py::object& lambda,
                            const py::object& q, const py::object& r, const py::object& sigma_z2,
                            const py::object& si_correlation, const py::object& alpha,
                            const py::object& beta, const py::object& delta,
-                           const py::object& representative, bool normalize,
+                           const py::object& representative, const py::object& normalize,
                            const py::object& encoder, const py::object& scaling,
                            const py::object& l_range, const py::object& reference,
                            const py::object& r_range, const py::object& mse_update,
@@ -109,7 +110,7 @@ py::object simulate_scheme(const py::object& scheme, const py::object& lambda,
   request.control = control_arguments(lambda, sigma_w2, snr_db, q, r, sigma_z2, si_correlation);
   request.coefficients = {optional_real("alpha", alpha), optional_real("beta", beta),
                           optional_real("delta", delta), representative_argument(representative),
-                          normalize};
+                          bool_argument("normalize", normalize)};
   request.encoder = optional_choice<simulate::SensorCode>("encoder", encoder);
   request.scaling = optional_choice<simulate::Scaling>("scaling", scaling);
   request.l_range = optional_range("l_range", l_range);

@@ -53,11 +53,12 @@ py::object db_conversion(const py::object& value, const char* name, bool to) {
 py::object sdr(const py::object& snr_db, const py::object& px, const py::object& pz,
                const py::object& si_correlation, const py::object& alpha, const py::object& beta,
                const py::object& delta, const py::object& representative, const py::object& snr,
-               bool normalize, const py::object& relative_tolerance, bool details) {
+               const py::object& normalize, const py::object& relative_tolerance,
+               const py::object& details) {
   using R = api::SdrRequest;
   api::SdrRequest base;
   base.representative = representative_argument(representative);
-  base.normalize = normalize;
+  base.normalize = bool_argument("normalize", normalize);
   const RequestBroadcast<R, 9> in({{
       {"snr_db", snr_db, [](R& r, double v) { r.setting.snr_db = v; }},
       {"snr", snr, [](R& r, double v) { r.setting.snr = v; }},
@@ -70,7 +71,7 @@ py::object sdr(const py::object& snr_db, const py::object& px, const py::object&
       {"relative_tolerance", relative_tolerance, [](R& r, double v) { r.relative_tolerance = v; }},
   }});
   const Broadcast& shape = in.broadcast();
-  if (!details) {
+  if (!bool_argument("details", details)) {
     auto out = shape.output<double>();
     double* data = out.mutable_data();
     in.for_each(

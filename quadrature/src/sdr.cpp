@@ -43,7 +43,15 @@
 namespace modjscc::quadrature {
 
 std::string to_string(SdrStatus status) {
-  return status == SdrStatus::converged ? "converged" : "max_panels";
+  switch (status) {
+    case SdrStatus::converged:
+      return "converged";
+    case SdrStatus::max_panels:
+      return "max_panels";
+    case SdrStatus::tolerance_not_met:
+      break;
+  }
+  return "tolerance_not_met";
 }
 
 namespace {
@@ -252,7 +260,8 @@ double integrate_fixed(const DistortionIntegrand& integrand, const std::vector<d
 
 SdrResult sdr_modulo(const ModuloEncoder& encoder, const Setting& setting,
                      const SdrOptions& options) {
-  require_open_interval("relative_tolerance", options.relative_tolerance, 1e-14, 1.0);
+  if (!(options.relative_tolerance >= 1e-13 && options.relative_tolerance < 1.0))
+    throw invalid_parameter("relative_tolerance", options.relative_tolerance, "[1e-13, 1)");
   if (options.max_panels < 1) throw invalid_parameter("max_panels", options.max_panels, "[1, inf)");
   const double s2 = setting.si_noise_ratio(), sigma2 = 1.0 / setting.snr();
   // The panel estimates (|K21 - G10| for Gauss-Kronrod, the squared halving difference for the
@@ -303,7 +312,10 @@ SdrResult sdr_modulo(const ModuloEncoder& encoder, const Setting& setting,
   result.error_estimate = result.sdr * result.relative_error_estimate;
   result.evaluations = r.evaluations;
   result.panels = r.panels;
-  result.status = r.converged ? SdrStatus::converged : SdrStatus::max_panels;
+  result.status = !r.converged ? SdrStatus::max_panels
+                  : result.relative_error_estimate > options.relative_tolerance
+                      ? SdrStatus::tolerance_not_met
+                      : SdrStatus::converged;
   return result;
 }
 

@@ -12,7 +12,8 @@ namespace modjscc::quadrature {
 
 /// How the SDR engine integrates. Separated from the problem, as in Ceres' options.
 struct SdrOptions {
-  /// Requested relative accuracy of the distortion (and so of the SDR); >= 1e-14.
+  /// Requested relative accuracy of the distortion (and so of the SDR), in [1e-13, 1): below,
+  /// roundoff in the sums keeps the estimate near 2e-14 whatever the effort.
   double relative_tolerance = 1e-9;
   /// Refinement budget of the outer integral, in panels of 21 nodes.
   int max_panels = 20000;
@@ -21,11 +22,12 @@ struct SdrOptions {
 };
 
 enum class SdrStatus {
-  converged,   ///< error_estimate meets the requested tolerance
-  max_panels,  ///< the refinement budget ran out; the value is the best available
+  converged,          ///< error_estimate meets the requested tolerance
+  max_panels,         ///< the refinement budget ran out; the value is the best available
+  tolerance_not_met,  ///< the integrals converged, but roundoff keeps the estimate above it
 };
 
-/// "converged" or "max_panels".
+/// "converged", "max_panels" or "tolerance_not_met".
 std::string to_string(SdrStatus status);
 
 /// Result with status, as in Ceres' Solver::Summary.
