@@ -43,7 +43,7 @@ modjscc_add_test_pair(test_closed_loop)
 
 # The command-line tool, run as a user would (only when it is built).
 if(TARGET modjscc_cli)
-  foreach(name test_cli test_cli_search test_cli_simulate)
+  foreach(name test_cli test_cli_search test_cli_simulate test_cli_hostile)
     modjscc_add_test(${name} fast SOURCES ${name}.cpp
       DEFINITIONS MODJSCC_CLI_PATH="$<TARGET_FILE:modjscc_cli>")
     add_dependencies(${name} modjscc_cli)

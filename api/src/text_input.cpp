@@ -101,7 +101,10 @@ bool read_line(std::istream& in, std::string& line, std::size_t longest) {
 double parse_number(const std::string& field, const std::string& text) {
   if (!is_decimal(text))
     throw invalid_parameter(field, text, "a decimal number", "is not a decimal number");
-  return std::strtod(text.c_str(), nullptr);
+  const double value = std::strtod(text.c_str(), nullptr);
+  if (std::isinf(value) && text.find_first_of("iI") == std::string::npos)
+    throw invalid_parameter(field, text, "a decimal number", "is beyond the largest double");
+  return value;
 }
 
 long parse_integer(const std::string& field, const std::string& text, long low, long high) {

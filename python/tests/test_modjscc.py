@@ -703,6 +703,63 @@ class Errors(unittest.TestCase):
 
 
 # ---------------------------------------------------------------------------------------------
+class Hostile(unittest.TestCase):
+    """Calls that used to return wrong or non-finite values, hang, or fail without naming the
+    argument (issue 12): each now gives a finite right answer or a named refusal."""
+
+    def test_extreme_samples_are_refused_not_wrapped(self):
+        sensor = modjscc.ModuloSensor(0.75, -1.18, 3.2)
+        with self.assertRaises(modjscc.OutsideSupportedRange):  # the cell index overflowed
+            sensor.encode(3e19)
+        self.assertGreater(abs(sensor.encode(3e13)), 0)  # still representable: a value
+        for bad in (math.nan, math.inf, -math.inf):
+            with self.assertRaises(modjscc.InvalidParameter) as caught:
+                sensor.encode(bad)
+            self.assertEqual(caught.exception.name, "x")
+        with self.assertRaises(modjscc.InvalidParameter) as caught:
+            modjscc.ModuloController(1e300, 1, 1, 6)
+        self.assertEqual(caught.exception.name, "alpha")
+
+    def test_settings_beyond_the_supported_range_name_the_argument(self):
+        with self.assertRaises(modjscc.InvalidParameter) as caught:
+            modjscc.optimize(snr_db=10, pz=1e-320)
+        self.assertEqual(caught.exception.name, "pz")
+        with self.assertRaises(modjscc.OutsideSupportedRange):  # used to take 20 s, deaf to ^C
+            modjscc.sdr(snr_db=10, pz=1, alpha=0, beta=1, delta=0.01, normalize=True)
+        self.assertTrue(math.isfinite(modjscc.sdr(snr_db=10, pz=0.1, alpha=1e6, beta=1.6,
+                                                  delta=2.2)))
+
+    def test_a_bad_element_of_an_array_is_named_by_its_index(self):
+        with self.assertRaisesRegex(modjscc.InvalidParameter,
+                                    r"^at index \(1, 0\): alpha = nan is outside"):
+            modjscc.sdr(snr_db=[[10.0], [10.0]], pz=0.1, alpha=[[0.0], [math.nan]], beta=1,
+                        delta=2)
+
+    def test_wrong_types_are_named(self):
+        calls = [
+            (lambda: modjscc.sdr(snr_db="x", pz=1, alpha=0, beta=1, delta=2), "snr_db"),
+            (lambda: modjscc.sdr(snr_db=1, pz=1, alpha=0, beta=1, delta=2, normalize="yes"),
+             "normalize"),
+            (lambda: modjscc.sdr(snr_db=1, pz=1, alpha=0, beta=1, delta=2, details=1), "details"),
+            (lambda: modjscc.ModuloSensor("a", 1, 1), "alpha"),
+            (lambda: modjscc.ModuloController(1, 1, [2], 6), "delta"),
+            (lambda: modjscc.simulate("linear", runs=2.5), "runs"),
+            (lambda: modjscc.simulate("linear", lambda_="2"), "lambda_"),
+            (lambda: modjscc.simulate(3), "scheme"),
+            (lambda: modjscc.bounds(representative=1), "representative"),
+            (lambda: modjscc.horizon(5, schedule=None), "schedule"),
+        ]
+        for call, keyword in calls:
+            with self.subTest(keyword=keyword):
+                with self.assertRaises(TypeError) as caught:
+                    call()
+                self.assertIn(keyword, str(caught.exception))
+                self.assertNotIn("incompatible function arguments", str(caught.exception))
+        with self.assertRaisesRegex(modjscc.InvalidParameter, "seed = '-1'"):
+            modjscc.simulate("linear", seed=-1, runs=2, horizon=1)
+
+
+# ---------------------------------------------------------------------------------------------
 class Documentation(unittest.TestCase):
     PUBLIC = ("power", "unit_power", "from_db", "to_db", "sdr", "optimize", "table",
               "table_grid", "posterior_mean", "posterior_moments", "bounds", "simulate",
