@@ -7,6 +7,12 @@ option(MODJSCC_BUILD_TESTS "Build the GoogleTest suite" ${MODJSCC_IS_TOP_LEVEL})
 option(MODJSCC_BUILD_BENCHMARKS "Build the Google Benchmark programs" ${MODJSCC_IS_TOP_LEVEL})
 option(MODJSCC_BUILD_TOOLS "Build the modjscc command-line tool" ${MODJSCC_IS_TOP_LEVEL})
 option(MODJSCC_BUILD_EXAMPLES "Build the example programs" ${MODJSCC_IS_TOP_LEVEL})
+option(MODJSCC_BUILD_FUZZERS "Build the libFuzzer targets of fuzz/ (clang only; scripts/fuzz.sh)"
+       OFF)
+if(MODJSCC_BUILD_FUZZERS AND NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  message(FATAL_ERROR "MODJSCC_BUILD_FUZZERS needs clang (libFuzzer), not "
+                      "${CMAKE_CXX_COMPILER_ID}: configure with -DCMAKE_CXX_COMPILER=clang++")
+endif()
 option(MODJSCC_INSTALL "Generate the install rules (library, headers, CLI, CMake package)"
        ${MODJSCC_IS_TOP_LEVEL})
 # The Python module, at top level when pybind11 is found, for an interpreter with numpy: the one
@@ -137,4 +143,7 @@ if(MODJSCC_BUILD_PYTHON)
 endif()
 if(MODJSCC_BUILD_BENCHMARKS)
   add_subdirectory(bench)
+endif()
+if(MODJSCC_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
 endif()

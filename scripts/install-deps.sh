@@ -5,7 +5,8 @@ packages=(cmake ninja-build g++ make git
           libeigen3-dev libnlopt-cxx-dev libboost-dev libomp-dev
           libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev nlohmann-json3-dev
           gnuplot-nox pkg-config
-          python3 python3-dev python3-numpy pybind11-dev python3-pybind11)
+          python3 python3-dev python3-numpy pybind11-dev python3-pybind11
+          clang libclang-rt-14-dev llvm)  # scripts/fuzz.sh: libFuzzer, llvm-symbolizer
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

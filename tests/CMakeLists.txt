@@ -27,6 +27,7 @@ modjscc_add_test(test_integrators fast SOURCES test_integrators.cpp)
 modjscc_add_test(test_cell_confusion fast SOURCES test_cell_confusion.cpp)
 modjscc_add_test(test_control_cost fast SOURCES test_control_cost.cpp)
 modjscc_add_test(test_codecs fast SOURCES test_codecs.cpp)
+modjscc_add_test(test_text_input fast SOURCES test_text_input.cpp)
 # One source, two executables: the fast build runs a subset (a handful of reference points,
 # settings or setups), the slow one (MODJSCC_SLOW_TESTS) the full validation.
 function(modjscc_add_test_pair name)
@@ -68,6 +69,11 @@ if(TARGET modjscc_cli)
   set_tests_properties(shipped_table_rows PROPERTIES LABELS fast)
   set_tests_properties(slow.shipped_table_rows PROPERTIES LABELS slow)
 endif()
+
+# The libFuzzer targets of fuzz/, 30 s each, with their own sanitized clang build in build-fuzz/
+# of the source tree (scripts/fuzz.sh; it exits 77, a skip, without clang++ or libFuzzer).
+add_test(NAME slow.libfuzzer COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/fuzz.sh 30)
+set_tests_properties(slow.libfuzzer PROPERTIES LABELS slow SKIP_RETURN_CODE 77 TIMEOUT 1200)
 
 # Every public header compiles on its own: one translation unit that includes just it.
 get_property(public_headers GLOBAL PROPERTY MODJSCC_PUBLIC_HEADERS)

@@ -1,6 +1,7 @@
 #include "row_journal.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
@@ -45,8 +46,10 @@ RowJournal::RowJournal(std::string path, const std::string& signature, const std
       const std::size_t tab = lines[i].find('\t'), second = lines[i].find('\t', tab + 1);
       char* end = nullptr;
       const unsigned long index = std::strtoul(lines[i].c_str(), &end, 10);
-      if (second == std::string::npos || end != lines[i].c_str() + tab || index >= rows ||
-          finished_[index] ||
+      // The index is digits only: strtoul alone also takes " 1", "+1" and "-0".
+      const bool digits = std::isdigit(static_cast<unsigned char>(lines[i][0]));
+      if (!digits || second == std::string::npos || end != lines[i].c_str() + tab ||
+          index >= rows || finished_[index] ||
           lines[i].substr(tab + 1, second - tab - 1) != checksum(lines[i].substr(second + 1))) {
         ++damaged;
         continue;

@@ -72,12 +72,9 @@ std::string where(const std::string& path, long line) {
   return path + ":" + std::to_string(line) + ": ";
 }
 
-}  // namespace
-
-std::vector<SdrBatchRow> read_sdr_batch(const std::string& path, const SdrRequest& defaults) {
-  refuse_row_options(defaults);
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw invalid_parameter("input", path, "a readable CSV file", "cannot be opened");
+// The rows of a batch read from `in`, whose messages call it `path`.
+std::vector<SdrBatchRow> read_rows(std::istream& in, const std::string& path,
+                                   const SdrRequest& defaults) {
   std::vector<std::string> header;
   std::vector<SdrBatchRow> rows;
   std::string line;
@@ -101,6 +98,21 @@ std::vector<SdrBatchRow> read_sdr_batch(const std::string& path, const SdrReques
   if (rows.empty())
     throw invalid_parameter("input", path, "a CSV file with rows", "has a header but no rows");
   return rows;
+}
+
+}  // namespace
+
+std::vector<SdrBatchRow> read_sdr_batch(const std::string& path, const SdrRequest& defaults) {
+  refuse_row_options(defaults);
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw invalid_parameter("input", path, "a readable CSV file", "cannot be opened");
+  return read_rows(in, path, defaults);
+}
+
+std::vector<SdrBatchRow> read_sdr_batch(std::istream& in, const std::string& name,
+                                        const SdrRequest& defaults) {
+  refuse_row_options(defaults);
+  return read_rows(in, name, defaults);
 }
 
 std::vector<SdrReport> run_sdr_batch(const std::string& path, const std::vector<SdrBatchRow>& rows,

@@ -1,21 +1,65 @@
 #include "modjscc/api/text_input.hpp"
 
+#include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <limits>
-#include <regex>
 
 #include "modjscc/core/invalid_parameter.hpp"
 
 namespace modjscc::api {
 namespace {
 
+// The text is scanned by hand, not with std::regex, whose matcher (libstdc++'s) recurses once per
+// character: a field of 40000 digits in a CSV batch overflowed the stack.
+
+// Where the run of decimal digits from `at` ends.
+std::size_t digits_end(const std::string& text, std::size_t at) {
+  while (at < text.size() && text[at] >= '0' && text[at] <= '9') ++at;
+  return at;
+}
+
+// Past a '+' at `at`, or a '-' too when `minus` allows it.
+std::size_t after_sign(const std::string& text, std::size_t at, bool minus) {
+  return at < text.size() && (text[at] == '+' || (minus && text[at] == '-')) ? at + 1 : at;
+}
+
+// inf, infinity or nan, in any case.
+bool is_special(const std::string& text, std::size_t at) {
+  if (text.size() - at > 8) return false;
+  std::string word;
+  for (; at < text.size(); ++at)
+    word += static_cast<char>(std::tolower(static_cast<unsigned char>(text[at])));
+  return word == "inf" || word == "infinity" || word == "nan";
+}
+
+// [+-] (DIGITS [. [DIGITS]] | . DIGITS) [(e|E) [+-] DIGITS], or [+-] inf|infinity|nan.
 bool is_decimal(const std::string& text) {
-  static const std::regex decimal(R"([+-]?((\d+\.?\d*)|(\.\d+))([eE][+-]?\d+)?)");
-  static const std::regex special(R"([+-]?(inf|infinity|nan))", std::regex::icase);
-  return std::regex_match(text, decimal) || std::regex_match(text, special);
+  const std::size_t start = after_sign(text, 0, true);
+  if (is_special(text, start)) return true;
+  std::size_t at = digits_end(text, start);
+  bool digits = at > start;
+  if (at < text.size() && text[at] == '.') {
+    const std::size_t fraction = at + 1;
+    at = digits_end(text, fraction);
+    digits = digits || at > fraction;
+  }
+  if (!digits) return false;
+  if (at < text.size() && (text[at] == 'e' || text[at] == 'E')) {
+    const std::size_t exponent = after_sign(text, at + 1, true);
+    at = digits_end(text, exponent);
+    if (at == exponent) return false;
+  }
+  return at == text.size();
+}
+
+// [+] DIGITS, or [+-] DIGITS when `minus` allows it.
+bool is_integer(const std::string& text, bool minus) {
+  const std::size_t start = after_sign(text, 0, minus);
+  return start < text.size() && digits_end(text, start) == text.size();
 }
 
 std::string trimmed(const std::string& text) {
@@ -89,7 +133,8 @@ bool read_line(std::istream& in, std::string& line, std::size_t longest) {
       if (!line.empty() && line.back() == '\r') line.pop_back();
       return true;
     }
-    if (line.size() == longest)
+    // At the limit only the '\r' of a "\r\n" may come.
+    if (line.size() >= longest && !(line.size() == longest && c == '\r'))
       throw parameter_error("the line is longer than " + std::to_string(longest) +
                             " bytes (is this a CSV file?)");
     line += static_cast<char>(c);
@@ -105,9 +150,8 @@ double parse_number(const std::string& field, const std::string& text) {
 }
 
 long parse_integer(const std::string& field, const std::string& text, long low, long high) {
-  static const std::regex integer(R"([+-]?\d+)");
   const std::string range = "[" + std::to_string(low) + ", " + std::to_string(high) + "]";
-  if (!std::regex_match(text, integer))
+  if (!is_integer(text, true))
     throw invalid_parameter(field, text, range, "is not an integer in " + range);
   errno = 0;
   const long long value = std::strtoll(text.c_str(), nullptr, 10);
@@ -119,12 +163,11 @@ long parse_integer(const std::string& field, const std::string& text, long low, 
 }
 
 std::uint64_t parse_unsigned(const std::string& field, const std::string& text) {
-  static const std::regex digits(R"(\+?\d+)");
   const std::string range = "[0, 18446744073709551615]";
+  const bool digits = is_integer(text, false);
   errno = 0;
-  const unsigned long long value =
-      std::regex_match(text, digits) ? std::strtoull(text.c_str(), nullptr, 10) : 0;
-  if (!std::regex_match(text, digits) || errno == ERANGE)
+  const unsigned long long value = digits ? std::strtoull(text.c_str(), nullptr, 10) : 0;
+  if (!digits || errno == ERANGE)
     throw invalid_parameter(field, text, range, "is not an integer in " + range);
   return value;
 }
@@ -184,13 +227,12 @@ std::vector<double> parse_grid(const std::string& field, const std::string& text
     const double start = number(parts[0]), stop = number(parts[1]), step = number(parts[2]);
     if (!(step > 0)) throw fail("STEP must be > 0");
     if (stop < start) throw fail("STOP is below START");
-    const double span = (stop - start) / step;
-    if (span > 1e6) throw fail("more than a million values");
-    // Inclusive of STOP up to rounding: 0:1:0.1 has 11 values.
-    const long count = static_cast<long>(std::floor(span * (1 + 1e-12) + 1e-9)) + 1;
+    // Inclusive of STOP up to rounding: 0:1:0.1 has 11 values (0:1e6:1 has too many).
+    const double count = std::floor((stop - start) / step * (1 + 1e-12) + 1e-9) + 1;
+    if (!(count <= 1e6)) throw fail("more than a million values");
     std::vector<double> values;
-    for (long i = 0; i < count; ++i)
-      values.push_back(rounded_to_12_digits(start + static_cast<double>(i) * step));
+    for (long i = 0; i < static_cast<long>(count); ++i)  // the slack may carry one past STOP
+      values.push_back(std::min(rounded_to_12_digits(start + static_cast<double>(i) * step), stop));
     return values;
   }
   std::vector<double> values;

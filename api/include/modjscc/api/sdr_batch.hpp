@@ -4,6 +4,7 @@
 /// work, then evaluated in parallel over rows.
 
 #include <functional>
+#include <iosfwd>
 #include <string>
 #include <vector>
 
@@ -24,6 +25,9 @@ struct SdrBatchRow {
 /// tolerance. Refuses, naming the file and line: a missing or duplicated column, a line over 64
 /// KiB, a row with the wrong number of fields or a bad value, and a file without rows.
 std::vector<SdrBatchRow> read_sdr_batch(const std::string& path, const SdrRequest& defaults);
+/// The same from a stream; `name` stands for the file in the messages.
+std::vector<SdrBatchRow> read_sdr_batch(std::istream& in, const std::string& name,
+                                        const SdrRequest& defaults);
 
 /// Evaluates every row, in parallel over rows (each SDR single-threaded; the numbers do not
 /// depend on the schedule), in row order. `progress` is called after each row, one call at a
