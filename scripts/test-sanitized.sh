@@ -17,13 +17,28 @@ start=$SECONDS
 nice cmake --build build-asan --parallel "$(nproc)"
 echo "sanitized build: $((SECONDS - start)) s"
 
-export ASAN_OPTIONS=detect_leaks=1:halt_on_error=1:abort_on_error=1
-export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+# A report aborts its process, and is also written to a file here: a test that expects the CLI
+# to fail, or matches only what a program prints, would pass over the abort alone. GCC 12's
+# libgomp gave LeakSanitizer no false leaks (tried with 2 and 8 threads, passive and active
+# waiting), so no suppression file is needed.
+reports=$PWD/build-asan/sanitizer-reports
+rm -rf "$reports" && mkdir -p "$reports"
+export ASAN_OPTIONS=detect_leaks=1:halt_on_error=1:abort_on_error=1:log_path=$reports/asan
+export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1:log_path=$reports/ubsan
 # ctest runs tests side by side, each with OpenMP threads: idle threads must sleep, not spin.
 export OMP_WAIT_POLICY=passive
 # Left out, as they run no code of ours: the README's example check (text against text) and the
 # header check (it compiles every public header again, which the main suite does).
 excluded='^(example_closed_loop_in_readme|public_headers_compile_alone)$'
 start=$SECONDS
-ctest --test-dir build-asan --output-on-failure --parallel "$(nproc)" -L fast -E "$excluded"
+status=0
+ctest --test-dir build-asan --output-on-failure --parallel "$(nproc)" -L fast -E "$excluded" ||
+  status=$?
 echo "sanitized fast tests: $((SECONDS - start)) s"
+for report in "$reports"/*; do
+  [[ -e $report ]] || continue
+  echo "sanitizer report $report:"
+  cat "$report"
+  status=1
+done
+exit $status
