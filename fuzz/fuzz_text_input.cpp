@@ -22,6 +22,8 @@ using modjscc::parameter_error;
 using modjscc::fuzz::throws;
 namespace api = modjscc::api;
 
+// data[0] % 5 picks the bounds: the seeds begin with '2', '3', '4', '0' or '1' for these in order
+// (the first: the grids' bounds and --runs'; the second: the default SNR span and --horizon's).
 struct Bounds {
   double lowest, highest;  // of a grid
   long low, high;          // of an integer
