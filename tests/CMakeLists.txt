@@ -67,6 +67,29 @@ if(TARGET modjscc_cli)
                    $<TARGET_FILE:modjscc_cli> ${PROJECT_SOURCE_DIR}/data -10:40:4 -10:30:4)
   set_tests_properties(shipped_table_rows PROPERTIES LABELS fast)
   set_tests_properties(slow.shipped_table_rows PROPERTIES LABELS slow)
+  # A deterministic fuzz campaign of both faces (fuzz/fuzz_faces.py): random valid and invalid
+  # invocations of every subcommand and every function of the module, each outcome judged. The
+  # Python share runs when the module is built (the python/ folder comes after this one, hence
+  # the option rather than the target). FUZZ_TIMES: measured on the 2-core machine.
+  if(DEFINED Python_EXECUTABLE)
+    set(fuzz_python ${Python_EXECUTABLE})
+  else()
+    find_package(Python3 QUIET COMPONENTS Interpreter)
+    set(fuzz_python ${Python3_EXECUTABLE})
+  endif()
+  if(fuzz_python)
+    set(fuzz_command ${fuzz_python} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz_faces.py
+        --cli $<TARGET_FILE:modjscc_cli> --seed 1)
+    if(MODJSCC_BUILD_PYTHON)
+      list(APPEND fuzz_command --python ${Python_EXECUTABLE}
+           --python-path $<TARGET_FILE_DIR:modjscc_python>)
+    endif()
+    # FUZZ_TIMES
+    add_test(NAME fuzz_faces COMMAND ${fuzz_command} --cases 2000)
+    add_test(NAME slow.fuzz_faces COMMAND ${fuzz_command} --cases 100000)
+    set_tests_properties(fuzz_faces PROPERTIES LABELS fast TIMEOUT 300)
+    set_tests_properties(slow.fuzz_faces PROPERTIES LABELS slow TIMEOUT 1200)
+  endif()
 endif()
 
 # Every public header compiles on its own: one translation unit that includes just it.

@@ -50,9 +50,23 @@ CLI::Option* add_integer(CLI::App& command, const std::string& field, std::optio
   return add_parsed(command, field, target, integer_in(low, high), help)->type_name("INT");
 }
 
+namespace {
+
+// A text value (a path, a grid): refused when empty (which would read as "not given") or when it
+// is the next flag, which CLI11 takes as the value of `--out=` or of a flag left without one.
+std::string text_value(const std::string& field, const std::string& text) {
+  if (text.empty()) throw invalid_parameter(field, text, "a text", "is empty");
+  if (text.rfind("--", 0) == 0)
+    throw invalid_parameter(field, text, "a text",
+                            "is a flag, not a value (a file of that name is ./" + text + ")");
+  return text;
+}
+
+}  // namespace
+
 CLI::Option* add_text(CLI::App& command, const std::string& field, std::string& target,
                       const std::string& help) {
-  CLI::Option* option = command.add_option(flag_of(field), target, help)->type_name("TEXT");
+  CLI::Option* option = add_parsed(command, field, target, text_value, help)->type_name("TEXT");
   if (!target.empty()) option->default_str(target);
   return option;
 }

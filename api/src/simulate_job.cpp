@@ -160,8 +160,15 @@ SimulateReport run_simulation(SimulationPlan plan, const SimulationHooks& hooks)
   plan.options.progress = hooks.progress;
   plan.options.checkpoint = hooks.checkpoint;
   plan.options.resume = hooks.resume;
-  simulate::SimulationResult result =
-      simulate::simulate_closed_loop(plan.setup, plan.si, plan.options);
+  simulate::SimulationResult result;
+  try {
+    result = simulate::simulate_closed_loop(plan.setup, plan.si, plan.options);
+  } catch (const invalid_parameter& error) {
+    // The request was validated: a value refused inside the loop (a variance or a state grown
+    // to inf or NaN) is the numerics' limit, not a parameter the user gave.
+    throw outside_supported_range("simulate: the closed loop left the numerics' range (" +
+                                  std::string(error.what()) + "): outside the supported range");
+  }
   plan.options.progress = nullptr;
   plan.options.checkpoint = nullptr;
   plan.options.resume.reset();

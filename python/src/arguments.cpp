@@ -25,6 +25,7 @@ double real_argument(const char* keyword, const py::handle& value) {
   if (!PyFloat_Check(value.ptr()) && !PyLong_Check(value.ptr()) &&
       !py::isinstance(value, py::module_::import("numbers").attr("Real")))
     wrong_type(keyword, "a real number", value);
+  if (PyLong_Check(value.ptr())) return integer_value(keyword, value);
   return py::cast<double>(value);
 }
 
@@ -72,7 +73,7 @@ std::optional<simulate::FactorRange> optional_range(const char* field, const py:
   std::vector<double> pair;
   try {
     pair = py::cast<std::vector<double>>(value);
-  } catch (const py::cast_error&) {
+  } catch (const std::exception&) {  // a cast_error, or Python's own (len() of a 0-d array)
     wrong_type(field, "(low, high) or 'LOW,HIGH'", value);
   }
   if (pair.size() != 2) wrong_type(field, "(low, high) or 'LOW,HIGH'", value);

@@ -26,6 +26,22 @@ namespace modjscc::python {
 
 namespace py = pybind11;
 
+/// A Python int as a double; InvalidParameter naming `name` (a ValueError, not OverflowError)
+/// for one beyond the doubles' range.
+inline double integer_value(const std::string& name, py::handle value) {
+  const double out = PyLong_AsDouble(value.ptr());
+  if (out == -1.0 && PyErr_Occurred()) {
+    if (!PyErr_ExceptionMatches(PyExc_OverflowError)) throw py::error_already_set();
+    PyErr_Clear();
+    const std::string digits = py::str(value);
+    throw invalid_parameter(name, digits.substr(0, 12) + "...",
+                            "a real number within the doubles' range",
+                            "(an int of " + std::to_string(digits.size()) +
+                                " characters) is beyond the doubles' range");
+  }
+  return out;
+}
+
 class Broadcast {
  public:
   /// Adds argument `name`. Throws TypeError (naming it) unless it is real-valued.
@@ -35,8 +51,7 @@ class Broadcast {
     if (PyFloat_Check(value.ptr())) {
       input.value = PyFloat_AS_DOUBLE(value.ptr());
     } else if (PyLong_Check(value.ptr())) {
-      input.value = PyLong_AsDouble(value.ptr());
-      if (input.value == -1.0 && PyErr_Occurred()) throw py::error_already_set();
+      input.value = integer_value(name, value);
     } else {
       py::array array = py::array::ensure(value);
       if (!array) {
@@ -92,6 +107,9 @@ class Broadcast {
     }
     finished_ = true;
   }
+
+  /// The name of argument j.
+  const std::string& name(std::size_t j) const { return inputs_[j].name; }
 
   /// True when every argument was a scalar (results are then Python scalars).
   bool is_scalar() const { return shape_.empty(); }

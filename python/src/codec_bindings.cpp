@@ -3,6 +3,7 @@
 
 #include <pybind11/numpy.h>
 
+#include <cmath>
 #include <string>
 
 #include "arguments.hpp"
@@ -31,6 +32,34 @@ ModuloEncoder encoder_argument(const py::object& alpha, const py::object& beta,
                                const py::object& delta, const py::object& representative) {
   return ModuloEncoder(real_argument("alpha", alpha), real_argument("beta", beta),
                        real_argument("delta", delta), representative_argument(representative));
+}
+
+// The values of the per-sample arguments that no codec checks itself (the linear and two-sided
+// codecs are plain formulas): finite, or InvalidParameter naming the argument.
+void require_finite_values(const Broadcast& in, const double* v, std::size_t count) {
+  for (std::size_t j = 0; j < count; ++j) require_finite(in.name(j), v[j]);
+}
+
+// A codec's output: OutsideSupportedRange when finite inputs overflow it.
+double finite_output(const char* what, double value) {
+  if (!std::isfinite(value))
+    throw outside_supported_range(std::string(what) + " = " + format_number(value) +
+                                  ": the inputs overflow it, outside the supported range");
+  return value;
+}
+
+// f(v...) at every element of `in`, the first `checked` arguments required finite and the
+// result too (what = its name in the error).
+template <std::size_t N, class F>
+py::object finite_elementwise(const Broadcast& in, std::size_t checked, const char* what, F&& f) {
+  return elementwise<N>(
+      in,
+      [&](auto... v) {
+        const double values[] = {v...};
+        require_finite_values(in, values, checked);
+        return finite_output(what, f(v...));
+      },
+      check_signals_every_block);
 }
 
 // The properties every modulo codec shares: its encoder's coefficients and power.
@@ -71,9 +100,8 @@ template <class Controller>
 py::object decode(const Controller& self, const py::object& b, const py::object& y,
                   const py::object& prior_mean, const py::object& prior_variance,
                   const py::object& pz, const py::object& p_enc) {
-  return elementwise<6>(
-      decoder_inputs(b, y, prior_mean, prior_variance, pz, p_enc),
-      [&](auto... v) { return self.decode(v...); }, check_signals_every_block);
+  return finite_elementwise<6>(decoder_inputs(b, y, prior_mean, prior_variance, pz, p_enc), 3,
+                               "the estimate", [&](auto... v) { return self.decode(v...); });
 }
 
 // The broadcast of the two-sided codec's encode(x, ...) and decode(b, ...) arguments, the first
@@ -101,17 +129,17 @@ ModuloSensor(alpha, beta, delta, representative="lattice")
   representative  "lattice" (t_k = k*Delta, the paper's formula) or "centroid" (Gaussian
                   centroid of the cell, the authors' code)
 )doc")
-          .def(py::init([](double alpha, double beta, double delta, const py::object& rep) {
-                 return simulate::ModuloSensor(
-                     ModuloEncoder(alpha, beta, delta, representative_argument(rep)));
+          .def(py::init([](const py::object& alpha, const py::object& beta, const py::object& delta,
+                           const py::object& rep) {
+                 return simulate::ModuloSensor(encoder_argument(alpha, beta, delta, rep));
                }),
                "alpha"_a, "beta"_a, "delta"_a, "representative"_a = "lattice")
           .def(
               "encode",
               [](const simulate::ModuloSensor& self, const py::object& x, const py::object& p_enc) {
-                return elementwise(
-                    {{"x", x}, {"p_enc", p_enc}}, [&](auto... v) { return self.encode(v...); },
-                    check_signals_every_block);
+                return finite_elementwise<2>(broadcast({{"x", x}, {"p_enc", p_enc}}), 1,
+                                             "the channel input",
+                                             [&](auto... v) { return self.encode(v...); });
               },
               "x"_a, "p_enc"_a = 1.0,
               R"doc(The channel input A = f(x / sqrt(p_enc)) (unit-power scale when E[A^2] = 1).
@@ -202,9 +230,9 @@ error, p_enc = P_{t|t-1}; Schemes 4-5: x the state, p_enc = P_{X_t}). No paramet
       .def(
           "encode",
           [](const simulate::LinearSensor& self, const py::object& x, const py::object& p_enc) {
-            return elementwise(
-                {{"x", x}, {"p_enc", p_enc}}, [&](auto... v) { return self.encode(v...); },
-                check_signals_every_block);
+            return finite_elementwise<2>(broadcast({{"x", x}, {"p_enc", p_enc}}), 1,
+                                         "the channel input",
+                                         [&](auto... v) { return self.encode(v...); });
           },
           "x"_a, "p_enc"_a = 1.0, R"doc(The channel input A = x / sqrt(p_enc).
 
@@ -238,9 +266,9 @@ Broadcasts; a float for scalars, else an ndarray.
           "filtered_variance",
           [](const simulate::LinearController& self, const py::object& prior_variance,
              const py::object& pz, const py::object& p_enc) {
-            return elementwise(
-                {{"prior_variance", prior_variance}, {"pz", pz}, {"p_enc", p_enc}},
-                [&](auto... v) { return self.filtered_variance(v...); }, check_signals_every_block);
+            return finite_elementwise<3>(
+                broadcast({{"prior_variance", prior_variance}, {"pz", pz}, {"p_enc", p_enc}}), 0,
+                "the variance", [&](auto... v) { return self.filtered_variance(v...); });
           },
           "prior_variance"_a = 1.0, "pz"_a = 1.0, "p_enc"_a = 1.0,
           R"doc(The decoder's MSE P_post = 1/(1/prior_variance + 1/pz + SNR/p_enc) (units of X^2). Broadcasts.
@@ -266,9 +294,9 @@ unit power; everything is jointly Gaussian. No parameters.
           "encode",
           [](const simulate::TwoSidedSensor& self, const py::object& x, const py::object& y,
              const py::object& prior_mean, const py::object& prior_variance, const py::object& pz) {
-            return elementwise<5>(
-                two_sided_inputs("x", x, y, prior_mean, prior_variance, pz),
-                [&](auto... v) { return self.encode(v...); }, check_signals_every_block);
+            return finite_elementwise<5>(
+                two_sided_inputs("x", x, y, prior_mean, prior_variance, pz), 3,
+                "the channel input", [&](auto... v) { return self.encode(v...); });
           },
           "x"_a, "y"_a, "prior_mean"_a = 0.0, "prior_variance"_a = 1.0, "pz"_a = 1.0,
           R"doc(A = (x - mu - rho (y - mu)) / sqrt(pz || v), rho = v/(v + pz), mu = prior_mean,
@@ -294,9 +322,9 @@ TwoSidedController(snr_db=None, *, snr=None)
           "decode",
           [](const simulate::TwoSidedController& self, const py::object& b, const py::object& y,
              const py::object& prior_mean, const py::object& prior_variance, const py::object& pz) {
-            return elementwise<5>(
-                two_sided_inputs("b", b, y, prior_mean, prior_variance, pz),
-                [&](auto... v) { return self.decode(v...); }, check_signals_every_block);
+            return finite_elementwise<5>(two_sided_inputs("b", b, y, prior_mean, prior_variance, pz),
+                                         3, "the estimate",
+                                         [&](auto... v) { return self.decode(v...); });
           },
           "b"_a, "y"_a, "prior_mean"_a = 0.0, "prior_variance"_a = 1.0, "pz"_a = 1.0,
           R"doc(E[X | B = b, Y = y] = mu + rho (y - mu) + sqrt(pz || v) b / (1 + 1/SNR).
@@ -308,9 +336,9 @@ Broadcasts; a float for scalars, else an ndarray.
           "filtered_variance",
           [](const simulate::TwoSidedController& self, const py::object& prior_variance,
              const py::object& pz) {
-            return elementwise(
-                {{"prior_variance", prior_variance}, {"pz", pz}},
-                [&](auto... v) { return self.filtered_variance(v...); }, check_signals_every_block);
+            return finite_elementwise<2>(
+                broadcast({{"prior_variance", prior_variance}, {"pz", pz}}), 0, "the variance",
+                [&](auto... v) { return self.filtered_variance(v...); });
           },
           "prior_variance"_a = 1.0, "pz"_a = 1.0,
           R"doc(The decoder's MSE (pz || prior_variance) / (1 + SNR) (units of X^2). Broadcasts.

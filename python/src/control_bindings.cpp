@@ -157,7 +157,7 @@ finite cost. The optimized case takes seconds per element.
 )doc");
 
   m.def(
-      "simulate", &simulate_scheme, "scheme"_a, "lambda_"_a = 2.0, "sigma_w2"_a = 1.0,
+      "simulate", &simulate_scheme, "scheme"_a = py::none(), "lambda_"_a = 2.0, "sigma_w2"_a = 1.0,
       "snr_db"_a = 6.0, "q"_a = 5.0, "r"_a = 1.0, "sigma_z2"_a = py::none(),
       "si_correlation"_a = py::none(), "alpha"_a = py::none(), "beta"_a = py::none(),
       "delta"_a = py::none(), "representative"_a = "lattice", "normalize"_a = false,

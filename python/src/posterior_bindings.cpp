@@ -7,6 +7,7 @@
 
 #include "arguments.hpp"
 #include "bindings.hpp"
+#include "modjscc/api/setting_request.hpp"
 #include "modjscc/core/setting.hpp"
 #include "moment_columns.hpp"
 
@@ -45,7 +46,7 @@ void posterior_loop(const Broadcast& in, Representative rep, Store&& store) {
     // A copy: a Python signal handler run by the loop's Ctrl-C check could replace the cache.
     const quadrature::ModuloPosterior decoder =
         cached_decoder(in.value(2), in.value(3), in.value(4), rep);
-    const double snr = from_db(in.value(5));
+    const double snr = api::channel_snr(in.value(5), std::nullopt);
     in.for_each<10>(
         [&](std::size_t i, const double* v) {
           store(i, decoder.moments({v[6], v[7], v[8], v[9], snr}, v[0], v[1]));
@@ -66,7 +67,7 @@ void posterior_loop(const Broadcast& in, Representative rep, Store&& store) {
           key[2] = bits(v[4]);
         }
         if (!have_snr || bits(v[5]) != snr_key) {
-          snr = from_db(v[5]);
+          snr = api::channel_snr(v[5], std::nullopt);
           snr_key = bits(v[5]);
           have_snr = true;
         }

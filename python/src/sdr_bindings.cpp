@@ -3,12 +3,14 @@
 #include <pybind11/numpy.h>
 
 #include <array>
+#include <cmath>
 #include <vector>
 
 #include "arguments.hpp"
 #include "bindings.hpp"
 #include "modjscc/api/optimize_job.hpp"
 #include "modjscc/api/sdr_job.hpp"
+#include "modjscc/core/invalid_parameter.hpp"
 #include "modjscc/quadrature/power.hpp"
 #include "reports.hpp"
 
@@ -39,14 +41,28 @@ py::tuple unit_power(const py::object& alpha, const py::object& beta, const py::
   return elementwise_tuple(
       {{"alpha", alpha}, {"beta", beta}, {"delta", delta}},
       [&](double a, double b, double d) {
-        return coefficients(quadrature::scaled_to_unit_power(ModuloEncoder(a, b, d, rep)));
+        const ModuloEncoder encoder(a, b, d, rep);
+        if (!(quadrature::encoder_power(encoder) > 0))  // named as the keywords, not "power"
+          throw conflicting_parameters(parameter_name("alpha") + " and " + parameter_name("beta") +
+                                       " send nothing (E[A^2] = 0) with this delta: no rescaling "
+                                       "reaches unit power");
+        return coefficients(quadrature::scaled_to_unit_power(encoder));
       },
       check_signals_every_block / 64);
 }
 
+// 10^(db/10), or 10 log10(ratio) of a ratio > 0: InvalidParameter (naming `name`) for NaN, for
+// a ratio <= 0 or infinite, and for decibels whose ratio overflows.
 py::object db_conversion(const py::object& value, const char* name, bool to) {
   return elementwise(
-      {{name, value}}, [&](double x) { return to ? to_db(x) : from_db(x); },
+      {{name, value}},
+      [&](double x) {
+        if (to) return to_db(require_positive(name, x));
+        const double ratio = from_db(require_finite(name, x));
+        if (!std::isfinite(ratio))
+          throw invalid_parameter(name, x, "(-inf, 3082], where 10^(db/10) is finite");
+        return ratio;
+      },
       check_signals_every_block);
 }
 
@@ -135,7 +151,7 @@ Raises InvalidParameter for an encoder that sends nothing.
 )doc");
 
   m.def(
-      "from_db", [](const py::object& db) { return db_conversion(db, "snr_db", false); }, "db"_a,
+      "from_db", [](const py::object& db) { return db_conversion(db, "db", false); }, "db"_a,
       R"doc(10^(db/10): decibels to a linear power ratio (modjscc::from_db, the conversion every snr_db
 argument goes through). Broadcasts.
 )doc");

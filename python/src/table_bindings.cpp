@@ -17,7 +17,11 @@ std::shared_ptr<const optimize::CoefficientTable> table_of(const py::object& rep
                                                            const py::object& path) {
   const Representative rep = representative_argument(representative);
   std::optional<std::string> file;
-  if (given(path)) file = std::string(py::str(path));
+  if (given(path)) {  // a str or an os.PathLike naming one
+    py::object text = py::isinstance<py::str>(path) ? path : py::none();
+    if (text.is_none() && py::hasattr(path, "__fspath__")) text = path.attr("__fspath__")();
+    file = text_argument("path", text.is_none() ? path : text);
+  }
   return api::coefficient_table(rep, file);
 }
 

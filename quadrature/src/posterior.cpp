@@ -91,6 +91,10 @@ PosteriorMoments ModuloPosterior::moments(const DecoderSetting& setting, double 
   // Walk outwards from the cell holding mu_y; stop in each direction once a cell's prior mass
   // falls e^-50 below the best cell found (further cells have still less). The prior mass of a
   // cell whose near end lies d > 0 standard deviations away is below Q(d) <= exp(-d^2/2)/2.
+  if (!std::isfinite(mu_y / scale) || !std::isfinite(predictive_variance))
+    throw outside_supported_range("the posterior's prior-and-SI mean or variance overflows (" +
+                                  format_number(mu_y) + ", " + format_number(v_y) +
+                                  "): outside supported range");
   const long centre = encoder_.cell_index(mu_y / scale);
   // alpha = beta: every offset is zero, the encoder is linear and the mixture one Gaussian.
   const bool linear = encoder_.alpha() == encoder_.beta();
@@ -117,6 +121,10 @@ PosteriorMoments ModuloPosterior::moments(const DecoderSetting& setting, double 
   const double log_evidence_y =
       -0.5 * (y_deviation * y_deviation / (v + pz) + std::log(v + pz) + log_2pi);
   const double log_channel_norm = -0.5 * (std::log(predictive_variance) + log_2pi);
+  if (!std::isfinite(mu_y + mean_offset) || !std::isfinite(variance))
+    throw outside_supported_range("the posterior mean or variance is not finite (" +
+                                  format_number(mu_y + mean_offset) + ", " +
+                                  format_number(variance) + "): outside supported range");
   return {mu_y + mean_offset, variance,
           log_evidence_y + log_channel_norm + sum.log_max + std::log(sum.mass), cells};
 }

@@ -31,8 +31,10 @@ class RandomStream {
       : engine_(stream_seed(seed, run, stream)) {}
   /// A standard normal draw.
   double normal() { return normal_(engine_); }
-  /// A uniform draw on [low, high).
+  /// A uniform draw on [low, high); `low` itself when the range is one point (Boost's
+  /// distribution would redraw forever, never below `high`), without drawing.
   double uniform(double low, double high) {
+    if (!(low < high)) return low;
     return boost::random::uniform_real_distribution<double>(low, high)(engine_);
   }
 
