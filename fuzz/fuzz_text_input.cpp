@@ -65,7 +65,11 @@ double whole_strtod(const std::string& text) {
 void check_number(const std::string& text) {
   double value = 0;
   const bool refused = throws<parameter_error>([&] { value = api::parse_number("x", text); });
-  FUZZ_CHECK(refused == !is_decimal(text));
+  // Digits that overflow to inf are refused ("is beyond the largest double"); inf spelled out
+  // is a value.
+  const bool overflows = is_decimal(text) && std::isinf(whole_strtod(text)) &&
+                         text.find_first_of("iI") == std::string::npos;
+  FUZZ_CHECK(refused == (!is_decimal(text) || overflows));
   if (refused) return;
   FUZZ_CHECK(same(value, whole_strtod(text)));
   char shortest[40];

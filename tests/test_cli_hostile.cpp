@@ -224,6 +224,11 @@ TEST(CliHostile, InputsThatHungFinishOrAreRefused) {
                      "--snr-db = 80 is outside the valid range [-300, 40] when the encoder is "
                      "optimized");
   expect_usage_error("sdr --input /dev/zero", "/dev/zero:1: the line is longer than 65536 bytes");
+  // Found by the fuzz campaign: 26 s with hundreds of cells alike to the channel at every e (a
+  // steep slope, weak SI); the engine's work budget refuses it in about 2 s.
+  expect_usage_error("sdr --pz 5.41 --delta 0.0537 --snr-db 34.9 --alpha 1.6 --beta 1e6",
+                     "cell and pair evaluations (many cells alike to the channel at once): "
+                     "outside supported range");
   expect_usage_error("table --snr-db -300:40:0.001 --px-over-pz-db -300:60:0.001 --out x.csv",
                      "more than 10000000");
 }

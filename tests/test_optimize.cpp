@@ -58,8 +58,8 @@ double brute_force_best(const GridPoint& p, int directions, int widths) {
   for (int i = 0; i < directions; ++i) {
     const double theta = pi * i / directions;
     for (int j = 0; j < widths; ++j) {
-      const double delta = min_delta * std::pow(box.max_delta / min_delta,
-                                                    static_cast<double>(j) / (widths - 1));
+      const double delta =
+          min_delta * std::pow(box.max_delta / min_delta, static_cast<double>(j) / (widths - 1));
       const ModuloEncoder direction(std::cos(theta), std::sin(theta), delta, p.representative);
       const double power = modjscc::quadrature::encoder_power(direction);
       // Directions that send (almost) nothing: the search counts them as the SI alone.

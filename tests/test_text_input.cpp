@@ -22,7 +22,14 @@ TEST(TextInput, ALineOfTheLongestLengthMayEndInCrLf) {
 TEST(TextInput, AVeryLongFieldIsReadWithoutRecursion) {
   // std::regex matched these with a recursion per character, and overflowed the stack.
   const std::string digits(100000, '1');
-  EXPECT_TRUE(std::isinf(api::parse_number("x", digits)));
+  try {
+    api::parse_number("x", digits);
+    ADD_FAILURE() << "a number beyond the largest double was accepted";
+  } catch (const modjscc::parameter_error& error) {  // quoted by its head only
+    EXPECT_EQ(std::string(error.what()), "x = '" + digits.substr(0, 60) +
+                                             "...' (100000 characters) is beyond the largest "
+                                             "double");
+  }
   EXPECT_THROW(api::parse_number("x", digits + "x"), modjscc::parameter_error);
   EXPECT_THROW(api::parse_integer("x", digits, 0, 10), modjscc::parameter_error);
   EXPECT_THROW(api::parse_unsigned("x", digits), modjscc::parameter_error);

@@ -18,6 +18,15 @@ struct BoundsFlags {
   bool json = false;
 };
 
+// "(x dB)" with `format` for x; a cost of 0 (q = 0 and |lambda| <= 1: nothing to control) has no
+// level in dB and says so.
+std::string in_db(double cost, const char* format) {
+  if (!(cost > 0)) return "(no cost to control)";
+  char text[64];
+  std::snprintf(text, sizeof text, format, to_db(cost));
+  return "(" + std::string(text) + " dB)";
+}
+
 std::string summary(const api::BoundsReport& b) {
   const auto& s = b.setup;
   std::ostringstream out;
@@ -35,8 +44,8 @@ std::string summary(const api::BoundsReport& b) {
                 "SDR (dB)", "cost J");
   out << line;
   auto row = [&](const char* name, const SteadyState& state) {
-    std::snprintf(line, sizeof line, "  %-34s %-12.8g %-12.8g %-12.8g %.10g (%.4f dB)\n", name,
-                  state.P, state.rho, to_db(state.sdr), state.cost, to_db(state.cost));
+    std::snprintf(line, sizeof line, "  %-34s %-12.8g %-12.8g %-12.8g %.10g %s\n", name, state.P,
+                  state.rho, to_db(state.sdr), state.cost, in_db(state.cost, "%.4f").c_str());
     out << line;
   };
   row("Scheme 1, two-sided SI (benchmark)", b.two_sided);
@@ -49,11 +58,11 @@ std::string summary(const api::BoundsReport& b) {
   if (b.optimized)
     out << " (" << b.modulo.optimizations << " optimizations, coupling gap "
         << b.modulo.coupling_gap << ")";
-  out << "\n\n  Theorem 2, no scheme can beat     J >= " << b.two_sided.cost << " ("
-      << to_db(b.two_sided.cost) << " dB)\n"
-      << "  Theorem 1, the modulo scheme gets J  = " << b.modulo.state.cost << " ("
-      << to_db(b.modulo.state.cost) << " dB), linear " << b.linear.cost << " ("
-      << to_db(b.linear.cost) << " dB)\n";
+  out << "\n\n  Theorem 2, no scheme can beat     J >= " << b.two_sided.cost << " "
+      << in_db(b.two_sided.cost, "%.10g") << "\n"
+      << "  Theorem 1, the modulo scheme gets J  = " << b.modulo.state.cost << " "
+      << in_db(b.modulo.state.cost, "%.10g") << ", linear " << b.linear.cost << " "
+      << in_db(b.linear.cost, "%.10g") << "\n";
   return out.str();
 }
 

@@ -7,6 +7,7 @@
 
 #include "gnuplot.hpp"
 #include "modjscc/api/horizon_job.hpp"
+#include "modjscc/core/invalid_parameter.hpp"
 #include "modjscc/core/setting.hpp"
 #include "output.hpp"
 #include "output_files.hpp"
@@ -49,7 +50,13 @@ void draw(const GnuplotPicture& picture, const api::HorizonReport& report) {
 void run_horizon(const HorizonFlags& flags) {
   flags.request.validate();  // everything is checked before any work
   std::optional<GnuplotPicture> picture;
-  if (!flags.plot.empty()) picture.emplace("plot", flags.plot);
+  if (!flags.plot.empty()) {
+    if (flags.request.control.costs_vanish())
+      throw invalid_parameter("plot", flags.plot, "a picture of costs in dB",
+                              "cannot be drawn: every cost is 0 (q = 0 and |lambda| <= 1), "
+                              "which has no level in dB");
+    picture.emplace("plot", flags.plot);
+  }
   if (!flags.out.empty()) check_output_file("out", flags.out);
   const api::HorizonReport report = api::run_horizon(flags.request);
   const optimize::HorizonCosts& costs = report.costs;

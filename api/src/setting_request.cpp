@@ -48,7 +48,9 @@ double si_noise_power(double px, const std::optional<double>& pz,
   if (pz) {
     require_power("pz", *pz);
     if (!(*pz / px >= lowest_ratio && *pz / px <= highest_ratio))
-      throw invalid_parameter("pz", *pz, "[1e-30, 1e30] x P_X (P_Z/P_X within +-300 dB)");
+      throw invalid_parameter("pz", *pz,
+                              "[1e-30, 1e30] x " + named("px") + " = " + format_number(px) +
+                                  " (P_Z/P_X within +-300 dB)");
     return *pz;
   }
   require_open_interval("si_correlation", *si_correlation, 0.0, 1.0);
@@ -76,8 +78,8 @@ void require_optimizable(const SettingRequest& request) {
   if (ratio < min_optimized_ratio) {
     if (request.pz)
       throw invalid_parameter("pz", *request.pz,
-                              "[1e-6, 1e30] x P_X (P_X/P_Z up to 60 dB) when the encoder is "
-                              "optimized");
+                              "[1e-6, 1e30] x " + named("px") + " = " + format_number(request.px) +
+                                  " (P_X/P_Z up to 60 dB) when the encoder is optimized");
     throw invalid_parameter("si_correlation", *request.si_correlation,
                             "(0, 0.9999995] (P_X/P_Z up to 60 dB) when the encoder is optimized");
   }

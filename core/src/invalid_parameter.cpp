@@ -29,8 +29,16 @@ std::string parameter_name(const std::string& name) {
 }
 
 std::string quoted_text(const std::string& text) {
+  // A value of a whole line or file (a 64 KiB CSV field) would drown the error: its head only.
+  constexpr std::size_t longest = 200, head = 60;
+  std::string shown = text;
+  if (text.size() > longest) {
+    std::size_t cut = head;
+    while (cut > 0 && (static_cast<unsigned char>(text[cut]) & 0xC0) == 0x80) --cut;  // UTF-8
+    shown = text.substr(0, cut);
+  }
   std::string out;
-  for (unsigned char c : text) {
+  for (unsigned char c : shown) {
     if (c == '\n') {
       out += "\\n";
     } else if (c == '\t') {
@@ -43,6 +51,8 @@ std::string quoted_text(const std::string& text) {
       out += static_cast<char>(c);
     }
   }
+  if (shown.size() < text.size())
+    return "'" + out + "...' (" + std::to_string(text.size()) + " characters)";
   return "'" + out + "'";
 }
 

@@ -295,8 +295,8 @@ unit power; everything is jointly Gaussian. No parameters.
           [](const simulate::TwoSidedSensor& self, const py::object& x, const py::object& y,
              const py::object& prior_mean, const py::object& prior_variance, const py::object& pz) {
             return finite_elementwise<5>(
-                two_sided_inputs("x", x, y, prior_mean, prior_variance, pz), 3,
-                "the channel input", [&](auto... v) { return self.encode(v...); });
+                two_sided_inputs("x", x, y, prior_mean, prior_variance, pz), 3, "the channel input",
+                [&](auto... v) { return self.encode(v...); });
           },
           "x"_a, "y"_a, "prior_mean"_a = 0.0, "prior_variance"_a = 1.0, "pz"_a = 1.0,
           R"doc(A = (x - mu - rho (y - mu)) / sqrt(pz || v), rho = v/(v + pz), mu = prior_mean,
@@ -322,9 +322,9 @@ TwoSidedController(snr_db=None, *, snr=None)
           "decode",
           [](const simulate::TwoSidedController& self, const py::object& b, const py::object& y,
              const py::object& prior_mean, const py::object& prior_variance, const py::object& pz) {
-            return finite_elementwise<5>(two_sided_inputs("b", b, y, prior_mean, prior_variance, pz),
-                                         3, "the estimate",
-                                         [&](auto... v) { return self.decode(v...); });
+            return finite_elementwise<5>(
+                two_sided_inputs("b", b, y, prior_mean, prior_variance, pz), 3, "the estimate",
+                [&](auto... v) { return self.decode(v...); });
           },
           "b"_a, "y"_a, "prior_mean"_a = 0.0, "prior_variance"_a = 1.0, "pz"_a = 1.0,
           R"doc(E[X | B = b, Y = y] = mu + rho (y - mu) + sqrt(pz || v) b / (1 + 1/SNR).

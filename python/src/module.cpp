@@ -36,7 +36,8 @@ Units and conventions
   SDRs, powers    linear power ratios (sdr_db fields are in dB)
 
 Numeric arguments broadcast against each other as in numpy: scalars give Python floats
-(ints, bools, strs where the field is one), arrays give ndarrays of the broadcast shape. The
+(ints, bools, strs where the field is one), arrays give ndarrays of the broadcast shape (a
+function that returns a dict of reports gives an empty dict for an empty broadcast). The
 work runs in C++ without the GIL. Every result equals, bit for bit, what the command-line tool
 `modjscc` prints for the same input (with --json, 17 significant digits).
 

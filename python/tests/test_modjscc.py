@@ -661,7 +661,8 @@ class Errors(unittest.TestCase):
         self.assertNames(ValueError, lambda: modjscc.LinearSensor().encode(1, -1), "p_enc = -1")
         self.assertNames(ValueError, lambda: modjscc.TwoSidedSensor().encode(1, 1, 0, -1),
                          "prior_variance = -1")
-        self.assertNames(ValueError, lambda: modjscc.unit_power(0, 0, 1), "power = 0")
+        self.assertNames(ValueError, lambda: modjscc.unit_power(0, 0, 1),
+                         "alpha and beta send nothing (E[A^2] = 0)")
         self.assertNames(ValueError, lambda: modjscc.simulate("modulo", runs=1), "runs = 1")
 
     def test_other_value_errors(self):

@@ -196,6 +196,7 @@ AdaptiveResult integrate_pair(const std::vector<CellComponent>& cells, double sp
 
 Sample cell_confusion(std::vector<CellComponent>& components, double spread, double within,
                       const ConfusionOptions& options, ConfusionScratch& scratch) {
+  scratch.listed_pairs = 0;
   if (components.size() < 2) return {0.0, 0.0};
   // From here on, weights are relative to the largest one; `scale` restores it.
   const double scale = std::exp(normalise_cells(components));
@@ -207,6 +208,7 @@ Sample cell_confusion(std::vector<CellComponent>& components, double spread, dou
   const double least_absolute =
       std::max(options.relative * within / scale, options.absolute / scale);
   const double pruned = list_pairs(components, spread, least_absolute, pairs);
+  scratch.listed_pairs = pairs.size();
   double bound_sum = pruned;
   for (const CellPair& pair : pairs) bound_sum += pair.bound;
   if (options.bound_only) return {scale * bound_sum, 0.0};

@@ -25,6 +25,7 @@ struct GridScratch {
 /// capacity: a caller keeps one per thread to spare the allocations.
 struct ConfusionScratch {
   std::vector<CellPair> pairs;
+  std::size_t listed_pairs = 0;  ///< the pairs the last call listed: the measure of its work
   std::vector<SeparatedPair> closed_forms;  ///< per pair, when pairs are integrated one by one
   std::vector<double> exponents;            ///< per cell, the log weights near a node
   std::vector<double> weights;              ///< per cell, when all centres coincide

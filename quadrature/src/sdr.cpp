@@ -3,6 +3,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <limits>
 #include <vector>
@@ -63,6 +64,11 @@ constexpr long max_cells = 20000;
 // Cells whose posteriors overlap at one e: the inner integral's cost grows with their number
 // (and the outer's breakpoints with it). 450 keeps one SDR within about a second at any SNR.
 constexpr std::size_t max_active_cells = 450;
+// The work of one SDR, in cells and pairs of cells met over all its evaluations: with a steep
+// slope and weak SI, hundreds of cells alike to the channel meet at every e and each
+// evaluation lists their pairs. About 3e7 of them take a CPU second: 1.2e8 is 2 s on 2 cores
+// (the SDRs of an optimizer's search meet 3e6 at most, at SNR 40 dB and P_X/P_Z 60 dB).
+constexpr double max_work = 1.2e8;
 constexpr double log_2pi = 1.83787706640934548356;
 
 struct CellTerms {
@@ -169,9 +175,17 @@ class DistortionIntegrand {
       within += std::exp(log_weight) * variance_ * t.variance;
       components.push_back({cell.offset, log_weight, m + sd_ * t.mean});
     }
+    if (over_budget()) return {0.0, 0.0};  // the result will be refused; finish fast
     const Sample between =
         detail::cell_confusion(components, spread_, within, inner_, scratch.confusion);
+    work_.fetch_add(components.size() + scratch.confusion.listed_pairs, std::memory_order_relaxed);
     return {within + between.value, between.error};
+  }
+
+  /// True once the evaluations so far met more than max_work cells and pairs. The total is the
+  /// same for any number of threads (the same evaluations run), so the verdict is too.
+  bool over_budget() const {
+    return static_cast<double>(work_.load(std::memory_order_relaxed)) > max_work;
   }
 
  private:
@@ -233,6 +247,7 @@ class DistortionIntegrand {
   double spread_, kappa_, gain_, variance_, sd_;
   detail::ConfusionOptions inner_;
   mutable std::vector<Scratch> scratch_;  // one per thread; no state, only capacity
+  mutable std::atomic<std::size_t> work_{0};
 };
 
 // sum over panels of an 8-point Gauss-Legendre rule, nodes evaluated in parallel and summed
@@ -303,6 +318,14 @@ SdrResult sdr_modulo(const ModuloEncoder& encoder, const Setting& setting,
     scale = 2 * r.value;
   }
 
+  if (integrand.over_budget())
+    throw outside_supported_range(
+        "the SDR of alpha = " + format_number(encoder.alpha()) + ", beta = " +
+        format_number(encoder.beta()) + ", delta = " + format_number(encoder.delta()) +
+        " at P_Z/P_X = " + format_number(s2) + " and SNR = " + format_number(1 / sigma2) +
+        " needs more than " + format_number(max_work) +
+        " cell and pair evaluations (many cells alike to the channel at once): outside "
+        "supported range; a wider delta or stronger SI is within it");
   r.value *= 2;
   r.error *= 2 * safety;
   SdrResult result;

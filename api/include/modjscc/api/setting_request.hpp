@@ -4,6 +4,7 @@
 /// coefficients, and a control setup with its SI model. Each validates every field once and
 /// names it as the request does (the faces spell the names: "--snr-db", "snr_db").
 
+#include <cmath>
 #include <optional>
 
 #include "modjscc/core/control_cost.hpp"
@@ -63,6 +64,9 @@ struct ControlRequest {
   void validate() const;
   ControlSetup setup() const;
   SiModel si() const;
+  /// True when every cost is 0: q = 0 and |lambda| <= 1 (the plant decays by itself, L = 0),
+  /// so that costs have no level in dB.
+  bool costs_vanish() const { return q == 0 && std::abs(lambda) <= 1; }
 };
 
 /// `encoder` rescaled to E[A^2] = 1 (what normalize asks); conflicting_parameters naming alpha,
