@@ -58,7 +58,14 @@ double si_noise_power(double px, const std::optional<double>& pz,
   if (!(ratio >= lowest_ratio && ratio <= highest_ratio))
     throw invalid_parameter("si_correlation", *si_correlation,
                             "(0, 1) with (1 - rho_c^2)/rho_c^2 in [1e-30, 1e30]");
-  return px * ratio;
+  const double power = px * ratio;
+  if (!(power >= lowest_power && power <= highest_power))
+    throw invalid_parameter("si_correlation", *si_correlation,
+                            "(0, 1) with P_Z = " + named("px") + " (1 - rho_c^2)/rho_c^2 in [" +
+                                format_number(lowest_power) + ", " +
+                                format_number(highest_power) + "] (" + named("px") + " = " +
+                                format_number(px) + ")");
+  return power;
 }
 
 double channel_snr(const std::optional<double>& snr_db, const std::optional<double>& snr) {

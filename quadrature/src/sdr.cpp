@@ -66,9 +66,9 @@ constexpr long max_cells = 20000;
 constexpr std::size_t max_active_cells = 450;
 // The work of one SDR, in cells and pairs of cells met over all its evaluations: with a steep
 // slope and weak SI, hundreds of cells alike to the channel meet at every e and each
-// evaluation lists their pairs. About 3e7 of them take a CPU second: 1.2e8 is 2 s on 2 cores
-// (the SDRs of an optimizer's search meet 3e6 at most, at SNR 40 dB and P_X/P_Z 60 dB).
-constexpr double max_work = 1.2e8;
+// evaluation lists their pairs. About 3e7 of them take a CPU second, the budget (the SDRs of an
+// optimizer's search meet 3e6 at most, at SNR 40 dB and P_X/P_Z 60 dB).
+constexpr double max_work = 3e7;
 constexpr double log_2pi = 1.83787706640934548356;
 
 struct CellTerms {

@@ -1700,7 +1700,8 @@ def cli_reproducer(case, cli):
 
 
 NUMERICS = re.compile(r"outside (the )?supported range|no finite steady-state cost|not finite at "
-                      r"this setting|cannot|more than \d+ cells|when the encoder is optimized")
+                      r"this setting|cannot|more than \d+ cells|when the encoder is optimized|"
+                      r"\(px = ")  # the last: a value refused with px's (a combination)
 NON_FINITE_WORD = re.compile(r"(?<![A-Za-z_])[-+]?(nan|inf|infinity)(?![A-Za-z_])", re.I)
 FLAG_IN_TEXT = re.compile(r"--[a-z][a-z0-9-]*")
 
@@ -2289,6 +2290,13 @@ REGRESSIONS = (
     # P_Z/P_X out of range named only pz (seed 7, case 636): px is named with its value.
     ("python", "modjscc.sdr(snr_db=23.9, px=1e300, pz=1.97e20, alpha=-1.87, beta=-1.57, "
      "delta=5.54)", "error", "sdr", r"^InvalidParameter: pz = .* x px = 1e\+300"),
+    # P_Z = P_X (1 - rho_c^2)/rho_c^2 overflowed to inf and was refused as "pz = inf" (seed 1).
+    ("python", "modjscc.sdr(snr_db=-97, px=1e300, si_correlation=1.69e-07, alpha=0.7, beta=-1.58, "
+     "delta=0.38)", "error", "sdr", r"^InvalidParameter: si_correlation = .*\(px = 1e\+300\)"),
+    # 5 to 7 CPU s (seed 1, cases 9680, 14772, 38897): the work budget lowered to 1 CPU s.
+    ("cli", ["sdr", "--delta", "+.014572029289258251", "--pz", "+428.42464267703883",
+             "--beta=-1.36742000812803877E+00", "--snr-db", "2.59000000000000000E+02", "--px=5.81",
+             "--alpha=-2.23505385091202803E-02", "--json"], "either", "sdr_json", ""),
     # q = 0 and |lambda| <= 1: every cost is 0, printed as "(-inf dB)" and drawn as "inf".
     ("cli", ["bounds", "--q", "0", "--lambda", "0.5"], "ok", "text", ""),
     ("cli", ["horizon", "--q", "0", "--lambda", "1", "--horizon", "3", "--plot", "h.png"],
