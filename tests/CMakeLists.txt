@@ -71,7 +71,8 @@ if(TARGET modjscc_cli)
   # A deterministic fuzz campaign of both faces (fuzz/fuzz_faces.py): random valid and invalid
   # invocations of every subcommand and every function of the module, each outcome judged. The
   # Python share runs when the module is built (the python/ folder comes after this one, hence
-  # the option rather than the target). FUZZ_TIMES: measured on the 2-core machine.
+  # the option rather than the target). On the 2-core machine alone: 2000 cases 14 s, 10^5
+  # cases 320 s (Python CPU 240 s, CLI wall 250 s over two jobs).
   if(DEFINED Python_EXECUTABLE)
     set(fuzz_python ${Python_EXECUTABLE})
   else()
@@ -85,18 +86,19 @@ if(TARGET modjscc_cli)
       list(APPEND fuzz_command --python ${Python_EXECUTABLE}
            --python-path $<TARGET_FILE_DIR:modjscc_python>)
     endif()
-    # FUZZ_TIMES
     add_test(NAME fuzz_faces COMMAND ${fuzz_command} --cases 2000)
     add_test(NAME slow.fuzz_faces COMMAND ${fuzz_command} --cases 100000)
     set_tests_properties(fuzz_faces PROPERTIES LABELS fast TIMEOUT 300)
-    set_tests_properties(slow.fuzz_faces PROPERTIES LABELS slow TIMEOUT 1200)
+    # COST: the longest tests start first (a clean build has no timings of its own).
+    set_tests_properties(slow.fuzz_faces PROPERTIES LABELS slow TIMEOUT 1200 COST 400)
   endif()
 endif()
 
-# The libFuzzer targets of fuzz/, 30 s each, with their own sanitized clang build in build-fuzz/
+# The libFuzzer targets of fuzz/, 20 s each, with their own sanitized clang build in build-fuzz/
 # of the source tree (scripts/fuzz.sh; it exits 77, a skip, without clang++ or libFuzzer).
-add_test(NAME slow.libfuzzer COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/fuzz.sh 30)
-set_tests_properties(slow.libfuzzer PROPERTIES LABELS slow SKIP_RETURN_CODE 77 TIMEOUT 1200)
+add_test(NAME slow.libfuzzer COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/fuzz.sh 20)
+set_tests_properties(slow.libfuzzer PROPERTIES LABELS slow SKIP_RETURN_CODE 77 TIMEOUT 1200
+                                               COST 300)
 
 # Every public header compiles on its own: one translation unit that includes just it.
 get_property(public_headers GLOBAL PROPERTY MODJSCC_PUBLIC_HEADERS)

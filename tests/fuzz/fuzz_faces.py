@@ -1701,7 +1701,7 @@ def cli_reproducer(case, cli):
 
 NUMERICS = re.compile(r"outside (the )?supported range|no finite steady-state cost|not finite at "
                       r"this setting|cannot|more than \d+ cells|when the encoder is optimized|"
-                      r"\(px = ")  # the last: a value refused with px's (a combination)
+                      r"\((--)?px = ")  # the last: a value refused with px's (a combination)
 NON_FINITE_WORD = re.compile(r"(?<![A-Za-z_])[-+]?(nan|inf|infinity)(?![A-Za-z_])", re.I)
 FLAG_IN_TEXT = re.compile(r"--[a-z][a-z0-9-]*")
 
