@@ -2216,6 +2216,12 @@ KNOWN_FAILURES = (
 # Valid requests left out of the generators because they exceed the time limits (reported, not
 # fixed): the reproducers, for the record.
 KNOWN_SLOW = (
+    "modjscc sdr --snr-db 236.763 --si-correlation 0.151 --alpha -1.1035 --beta 0.4723 --delta 5.218 "
+    "--representative centroid   # 2.6 CPU s (SNR 237 dB: many panels, few cells; two in one "
+    "Python call exceed 5 s)",
+    "modjscc simulate --scheme modulo --r 0.017 --si-correlation 0.361 --runs 66 --horizon 46 "
+    "--mse-update authors --alpha -1 --beta 552174.9 --delta 0.1201 --normalize --representative "
+    "centroid   # 8 CPU s before it is refused as diverging (posteriors of up to 200000 cells)",
     "modjscc optimize --snr-db 0 --pz 1e-6 --json   # 39 CPU s (P_X/P_Z = 60 dB, the documented "
     "edge); 22 s at 20 dB",
     "modjscc simulate --scheme modulo --snr-db=-1.76 --alpha=-0.2 --beta 1.14 --delta 0.05 "
