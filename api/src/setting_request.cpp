@@ -62,9 +62,8 @@ double si_noise_power(double px, const std::optional<double>& pz,
   if (!(power >= lowest_power && power <= highest_power))
     throw invalid_parameter("si_correlation", *si_correlation,
                             "(0, 1) with P_Z = " + named("px") + " (1 - rho_c^2)/rho_c^2 in [" +
-                                format_number(lowest_power) + ", " +
-                                format_number(highest_power) + "] (" + named("px") + " = " +
-                                format_number(px) + ")");
+                                format_number(lowest_power) + ", " + format_number(highest_power) +
+                                "] (" + named("px") + " = " + format_number(px) + ")");
   return power;
 }
 

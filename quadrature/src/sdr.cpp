@@ -320,10 +320,10 @@ SdrResult sdr_modulo(const ModuloEncoder& encoder, const Setting& setting,
 
   if (integrand.over_budget())
     throw outside_supported_range(
-        "the SDR of alpha = " + format_number(encoder.alpha()) + ", beta = " +
-        format_number(encoder.beta()) + ", delta = " + format_number(encoder.delta()) +
-        " at P_Z/P_X = " + format_number(s2) + " and SNR = " + format_number(1 / sigma2) +
-        " needs more than " + format_number(max_work) +
+        "the SDR of alpha = " + format_number(encoder.alpha()) +
+        ", beta = " + format_number(encoder.beta()) +
+        ", delta = " + format_number(encoder.delta()) + " at P_Z/P_X = " + format_number(s2) +
+        " and SNR = " + format_number(1 / sigma2) + " needs more than " + format_number(max_work) +
         " cell and pair evaluations (many cells alike to the channel at once): outside "
         "supported range; a wider delta or stronger SI is within it");
   r.value *= 2;
