@@ -6,6 +6,7 @@
 
 #include <array>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <iterator>
 #include <sstream>
@@ -48,6 +49,22 @@ inline void expect_usage_error(const std::string& arguments, const std::string& 
   EXPECT_EQ(r.status, 2) << arguments;
   EXPECT_EQ(lines(r.err), 1) << arguments << "\n" << r.err;
   EXPECT_NE(r.err.find(expected), std::string::npos) << arguments << "\n" << r.err;
+}
+
+/// Starts the CLI with `arguments` in the background and SIGKILLs it once the shell test
+/// `ready` holds (e.g. "-s FILE": FILE is not empty), as a crash or a scheduler would.
+/// Returns std::system's status (-1 when no shell ran).
+inline int run_cli_until_killed(const std::string& arguments, const std::string& ready,
+                                const std::string& environment = "") {
+  const std::string script = "sh -c '" + environment + " " + MODJSCC_CLI_PATH + " " + arguments +
+                             " & pid=$!; until [ " + ready +
+                             " ]; do sleep 0.01; done; kill -9 $pid; wait $pid'";
+  return std::system(script.c_str());
+}
+
+/// The shell test "FILE holds at least `count` lines", for run_cli_until_killed.
+inline std::string has_lines(const std::string& file, int count) {
+  return "$(cat " + file + " 2>/dev/null | wc -l) -ge " + std::to_string(count);
 }
 
 /// The whole file at `path` (empty when it is missing).

@@ -21,9 +21,11 @@ namespace {
 namespace fs = std::filesystem;
 using modjscc::test::CliRun;
 using modjscc::test::expect_usage_error;
+using modjscc::test::has_lines;
 using modjscc::test::lines;
 using modjscc::test::read_file;
 using modjscc::test::run_cli;
+using modjscc::test::run_cli_until_killed;
 
 // `text` as one shell word.
 std::string shell_word(const std::string& text) {
@@ -171,11 +173,7 @@ TEST(CliHostile, AnEditedJournalRowIsComputedAgain) {
   const std::string args = "table --snr-db 0:20:10 --px-over-pz-db 0:20:10 --quiet --out ";
   const std::string env = "SOURCE_DATE_EPOCH=1765600000 OMP_NUM_THREADS=1";
   ASSERT_EQ(run_cli(args + full, env).status, 0);
-  const std::string kill_script = "sh -c '" + env + " " + MODJSCC_CLI_PATH + " " + args + resumed +
-                                  " & pid=$!; while [ $(cat " + resumed +
-                                  ".partial 2>/dev/null | wc -l) -lt 4 ]; do sleep 0.02; done; "
-                                  "kill -9 $pid; wait $pid'";
-  ASSERT_NE(std::system(kill_script.c_str()), -1);
+  ASSERT_NE(run_cli_until_killed(args + resumed, has_lines(resumed + ".partial", 4), env), -1);
   // Change a digit of the first finished row, as a hand edit or a bad disk would.
   std::string journal = read_file(resumed + ".partial");
   const std::size_t row = journal.find('\n', journal.find('\n') + 1) + 1;
@@ -193,10 +191,7 @@ TEST(CliHostile, AnEditedSimulationCheckpointIsRefused) {
   const fs::path folder = fresh_folder("checkpoint");
   const std::string out = (folder / "costs.csv").string();
   const std::string args = "simulate --scheme linear --runs 9000 --horizon 20 --quiet --out " + out;
-  const std::string kill_script = "sh -c '" + std::string(MODJSCC_CLI_PATH) + " " + args +
-                                  " & pid=$!; while [ ! -s " + out +
-                                  ".partial ]; do sleep 0.01; done; kill -9 $pid; wait $pid'";
-  ASSERT_NE(std::system(kill_script.c_str()), -1);
+  ASSERT_NE(run_cli_until_killed(args, "-s " + out + ".partial"), -1);
   std::string checkpoint = read_file(out + ".partial");
   ASSERT_FALSE(checkpoint.empty());
   checkpoint[checkpoint.find('\n') + 1] = '7';  // the run count

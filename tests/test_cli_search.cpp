@@ -13,10 +13,12 @@ namespace {
 
 using modjscc::test::CliRun;
 using modjscc::test::expect_usage_error;
+using modjscc::test::has_lines;
 using modjscc::test::json_keys;
 using modjscc::test::lines;
 using modjscc::test::read_file;
 using modjscc::test::run_cli;
+using modjscc::test::run_cli_until_killed;
 
 TEST(CliOptimize, JsonHasExactlyTheDocumentedKeys) {
   const CliRun r = run_cli("optimize --snr-db 10 --px 1 --pz 0.111111 --json");
@@ -94,11 +96,7 @@ TEST(CliTable, KilledRunResumesToTheSameBytes) {
   const std::string env = "SOURCE_DATE_EPOCH=1765600000 OMP_NUM_THREADS=1";
   ASSERT_EQ(run_cli(args + full, env).status, 0);
   // SIGKILL once the journal holds two rows (two header lines come first).
-  const std::string kill_script = "sh -c '" + env + " " + MODJSCC_CLI_PATH + " " + args + resumed +
-                                  " & pid=$!; while [ $(cat " + resumed +
-                                  ".partial 2>/dev/null | wc -l) -lt 4 ]; do sleep 0.02; done; "
-                                  "kill -9 $pid; wait $pid'";
-  ASSERT_NE(std::system(kill_script.c_str()), -1);
+  ASSERT_NE(run_cli_until_killed(args + resumed, has_lines(resumed + ".partial", 4), env), -1);
   const std::string journal = read_file(resumed + ".partial");
   ASSERT_GE(lines(journal), 4);
   EXPECT_TRUE(read_file(resumed).empty()) << "no output before the table is complete";

@@ -20,6 +20,7 @@ using modjscc::test::json_keys;
 using modjscc::test::lines;
 using modjscc::test::read_file;
 using modjscc::test::run_cli;
+using modjscc::test::run_cli_until_killed;
 
 // The number after `"key":` in a one-line JSON object.
 double json_number(const std::string& json, const std::string& key) {
@@ -109,10 +110,7 @@ TEST(CliSimulate, KilledRunResumesToTheSameBytes) {
       "--quiet --out ";
   ASSERT_EQ(run_cli(args + full).status, 0);
   // SIGKILL once the first checkpoint (4096 runs) is on disk.
-  const std::string kill_script = "sh -c '" + std::string(MODJSCC_CLI_PATH) + " " + args + resumed +
-                                  " & pid=$!; while [ ! -s " + resumed +
-                                  ".partial ]; do sleep 0.01; done; kill -9 $pid; wait $pid'";
-  ASSERT_NE(std::system(kill_script.c_str()), -1);
+  ASSERT_NE(run_cli_until_killed(args + resumed, "-s " + resumed + ".partial"), -1);
   ASSERT_FALSE(read_file(resumed + ".partial").empty());
   EXPECT_TRUE(read_file(resumed).empty()) << "no output before the job is complete";
   ASSERT_EQ(run_cli(args + resumed).status, 0);
