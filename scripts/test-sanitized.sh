@@ -7,7 +7,10 @@ cd "$(dirname "$0")/.."
 sanitize="-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer"
 # Install rules off: the consumer tests, which install the package, are not registered (they
 # test packaging, which the main suite covers, not our code's memory safety).
+# -O1 -g1 (line tables only): what the sanitizers' authors recommend, and half the compile time
+# of -O2 -g with Eigen, Boost and NLopt headers in every unit.
 nice cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" \
   -DCMAKE_CXX_FLAGS="$sanitize" \
   -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" \
   -DCMAKE_SHARED_LINKER_FLAGS="-fsanitize=address,undefined" \
@@ -27,6 +30,8 @@ export ASAN_OPTIONS=detect_leaks=1:halt_on_error=1:abort_on_error=1:log_path=$re
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1:log_path=$reports/ubsan
 # ctest runs tests side by side, each with OpenMP threads: idle threads must sleep, not spin.
 export OMP_WAIT_POLICY=passive
+# The fuzz campaign's time limits, for code that runs 3 to 5 times slower.
+export MODJSCC_FUZZ_TIME_FACTOR=5
 # Left out, as they run no code of ours: the README's example check (text against text) and the
 # header check (it compiles every public header again, which the main suite does).
 excluded='^(example_closed_loop_in_readme|public_headers_compile_alone)$'

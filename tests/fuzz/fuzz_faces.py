@@ -48,8 +48,11 @@ from dataclasses import dataclass, field, replace
 from pathlib import Path
 
 REPO = Path(__file__).resolve().parents[2]
-QUICK_LIMIT = 5.0  # CPU seconds for a case that optimizes nothing
-OPTIMIZING_LIMIT = 20.0  # for one that optimizes an encoder or draws a figure
+# Builds under the sanitizers run 3 to 5 times slower: MODJSCC_FUZZ_TIME_FACTOR scales the limits
+# (scripts/test-sanitized.sh sets it).
+TIME_FACTOR = float(os.environ.get("MODJSCC_FUZZ_TIME_FACTOR", "1"))
+QUICK_LIMIT = 5.0 * TIME_FACTOR  # CPU seconds for a case that optimizes nothing
+OPTIMIZING_LIMIT = 20.0 * TIME_FACTOR  # for one that optimizes an encoder or draws a figure
 WALL_FACTOR = 3  # a case is killed after WALL_FACTOR x its limit + 10 s of wall time (a hang
 # that burns no CPU); the limits are CPU time, which other work on a shared machine leaves alone
 SLACK = 1e-9  # relative slack of the SDR and cost bounds
