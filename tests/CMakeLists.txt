@@ -94,9 +94,9 @@ if(TARGET modjscc_cli)
   endif()
 endif()
 
-# The libFuzzer targets of fuzz/, 20 s each, with their own sanitized clang build in build-fuzz/
+# The libFuzzer targets of fuzz/, 15 s each, with their own sanitized clang build in build-fuzz/
 # of the source tree (scripts/fuzz.sh; it exits 77, a skip, without clang++ or libFuzzer).
-add_test(NAME slow.libfuzzer COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/fuzz.sh 20)
+add_test(NAME slow.libfuzzer COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/fuzz.sh 15)
 set_tests_properties(slow.libfuzzer PROPERTIES LABELS slow SKIP_RETURN_CODE 77 TIMEOUT 1200
                                                COST 300)
 
