@@ -28,6 +28,7 @@ modjscc_add_test(test_cell_confusion fast SOURCES test_cell_confusion.cpp)
 modjscc_add_test(test_control_cost fast SOURCES test_control_cost.cpp)
 modjscc_add_test(test_codecs fast SOURCES test_codecs.cpp)
 modjscc_add_test(test_text_input fast SOURCES test_text_input.cpp)
+modjscc_add_test(test_sensor_gain_range fast SOURCES test_sensor_gain_range.cpp)
 # One source, two executables: the fast build runs a subset (a handful of reference points,
 # settings or setups), the slow one (MODJSCC_SLOW_TESTS) the full validation.
 function(modjscc_add_test_pair name)
@@ -94,11 +95,8 @@ if(TARGET modjscc_cli)
   endif()
 endif()
 
-# The libFuzzer targets of fuzz/, 15 s each, with their own sanitized clang build in build-fuzz/
-# of the source tree (scripts/fuzz.sh; it exits 77, a skip, without clang++ or libFuzzer).
-add_test(NAME slow.libfuzzer COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/fuzz.sh 15)
-set_tests_properties(slow.libfuzzer PROPERTIES LABELS slow SKIP_RETURN_CODE 77 TIMEOUT 1200
-                                               COST 300)
+# The libFuzzer targets of fuzz/ need their own sanitized clang build of the libraries (several
+# minutes on 2 cores): they run as a CI job of their own (.ci/run: scripts/fuzz.sh), not here.
 
 # Every public header compiles on its own: one translation unit that includes just it.
 get_property(public_headers GLOBAL PROPERTY MODJSCC_PUBLIC_HEADERS)

@@ -42,6 +42,27 @@ std::vector<std::string> row_starting(const std::string& csv, const std::string&
   return {};
 }
 
+TEST(CliSimulate, ControlWeightRangeSetsTheSensorsGainsAndSaysSo) {
+  // SPEC §4: r' in [q/3, 3q] = [5/3, 15] gives L' in [1.5486, 1.7321], worst case first.
+  const CliRun r = run_cli(
+      "simulate --scheme uncertain --encoder linear --control-weight-range 1.6666666666666667,15 "
+      "--runs 16 --horizon 50 --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("\"gain_range\":[1.548583770354"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find(",1.732050807568"), std::string::npos) << r.out;
+  const CliRun text = run_cli(
+      "simulate --scheme uncertain --encoder linear --control-weight-range 1.6666666666666667,15 "
+      "--runs 16 --horizon 5");
+  EXPECT_NE(text.out.find("L'_t: the LQR gains of r' in [1.66667, 15]"), std::string::npos)
+      << text.out;
+  expect_usage_error("simulate --scheme uncertain --l-range 1,2 --control-weight-range 1,3",
+                     "--l-range and --control-weight-range exclude each other");
+  expect_usage_error("simulate --scheme modulo --control-weight-range 1,3",
+                     "--control-weight-range is not read by --scheme modulo");
+  expect_usage_error("simulate --scheme uncertain --control-weight-range 3,1",
+                     "--control-weight-range = '3,1'");
+}
+
 TEST(CliSimulate, CsvHasProvenanceHeaderAndOneRowPerStep) {
   const CliRun r = run_cli("simulate --scheme linear --runs 64 --horizon 20 --quiet");
   ASSERT_EQ(r.status, 0) << r.err;

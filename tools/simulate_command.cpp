@@ -68,12 +68,13 @@ void run_simulate(const SimulateFlags& flags) {
   }
 }
 
+// A LOW,HIGH flag; `shown_default` is what help prints as its default ("" for none).
 template <class Target>
-void add_range(CLI::App& command, const std::string& field, Target& target,
-               const std::string& help) {
-  add_parsed(command, field, target, api::parse_factor_range, help)
-      ->type_name("LOW,HIGH")
-      ->default_str("1/3,3");
+void add_range(CLI::App& command, const std::string& field, Target& target, const std::string& help,
+               const std::string& shown_default = "1/3,3") {
+  CLI::Option* option =
+      add_parsed(command, field, target, api::parse_factor_range, help)->type_name("LOW,HIGH");
+  if (!shown_default.empty()) option->default_str(shown_default);
 }
 
 }  // namespace
@@ -102,6 +103,11 @@ void add_simulate_command(CLI::App& app) {
       ->default_str("worst");
   add_range(*command, "l_range", request.l_range,
             "Schemes 4-5: the sensor's range of L_t, as factors LOW,HIGH of the true L_t");
+  add_range(*command, "control_weight_range", request.control_weight_range,
+            "Schemes 4-5, instead of --l-range: the sensor's gains lie between the LQR gains of "
+            "the control weights r' = HIGH (the worst case) and r' = LOW, as the authors' code "
+            "for Figs. 4-5 derived them (e.g. 1.6667,15 for r' in [q/3, 3q])",
+            "");
   add_number(*command, "reference", request.reference, "Scheme 5: the reference R_t")
       ->default_str("10");
   add_range(*command, "r_range", request.r_range,

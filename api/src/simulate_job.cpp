@@ -42,6 +42,11 @@ void require_read_options(const SimulateRequest& r) {
   require_read(r.encoder, "encoder", traits.uses_code, r, traits);
   require_read(r.scaling, "scaling", traits.uses_scaling, r, traits);
   require_read(r.l_range, "l_range", traits.uses_scaling, r, traits);
+  require_read(r.control_weight_range, "control_weight_range", traits.uses_scaling, r, traits);
+  if (r.l_range && r.control_weight_range)
+    throw conflicting_parameters(parameter_name("l_range") + " and " +
+                                 parameter_name("control_weight_range") +
+                                 " exclude each other: give the sensor's gain range one way");
   require_read(r.decoder_prior, "decoder_prior", traits.uses_decoder_prior, r, traits);
   require_read(r.reference, "reference", traits.uses_reference, r, traits);
   require_read(r.r_range, "r_range", traits.uses_reference_range, r, traits);
@@ -69,6 +74,7 @@ void SimulateRequest::validate() const {
   if (simulate::scheme_traits(*scheme, code).uses_modulo_code && !coefficients.given())
     require_optimizable(control);  // the coefficients are optimized
   if (l_range) require_factor_range("l_range", *l_range);
+  if (control_weight_range) require_factor_range("control_weight_range", *control_weight_range);
   if (r_range) require_factor_range("r_range", *r_range);
   if (reference) require_finite("reference", *reference);
   require_in_range("runs", runs, 2, 1L << 24);
@@ -90,6 +96,7 @@ SimulationPlan plan_simulation(const SimulateRequest& request) {
   o.code = request.encoder.value_or(SensorCode::modulo);
   o.scaling = request.scaling.value_or(o.scaling);
   o.gain_range = request.l_range.value_or(o.gain_range);
+  o.control_weight_range = request.control_weight_range;
   o.reference = request.reference.value_or(o.reference);
   o.reference_range = request.r_range.value_or(o.reference_range);
   o.mse_update = request.mse_update.value_or(o.mse_update);
@@ -114,8 +121,12 @@ std::string describe(const SimulationPlan& plan) {
   if (simulate::scheme_traits(options).uses_code) {
     out << " | code " << choice_name(options.code) << ", "
         << (options.scaling == simulate::Scaling::worst_case ? "worst-case" : "randomized")
-        << " scaling, L_t in [" << options.gain_range.low << ", " << options.gain_range.high
-        << "] L_t";
+        << " scaling, ";
+    if (options.control_weight_range)
+      out << "L'_t: the LQR gains of r' in [" << options.control_weight_range->low << ", "
+          << options.control_weight_range->high << "]";
+    else
+      out << "L_t in [" << options.gain_range.low << ", " << options.gain_range.high << "] L_t";
     if (options.scheme == Scheme::tracking)
       out << ", R_t = " << options.reference << " in [" << options.reference_range.low << ", "
           << options.reference_range.high << "] R_t";
@@ -149,6 +160,9 @@ std::string signature(const SimulationPlan& plan) {
                        o.reference_range.low, o.reference_range.high})
     text += " " + number17(value);
   text += plan.si.is_correlation_model() ? " correlation" : " sensor-noise";
+  if (o.control_weight_range)  // only then, so that older journals keep their signature
+    text += " weights " + number17(o.control_weight_range->low) + " " +
+            number17(o.control_weight_range->high);
   if (o.encoder)
     text += " encoder " + number17(o.encoder->alpha()) + " " + number17(o.encoder->beta()) + " " +
             number17(o.encoder->delta()) + " " + to_string(o.encoder->representative());
@@ -199,6 +213,12 @@ Json to_json(const SimulateReport& report, Detail detail) {
   out["channel_power"] = r.channel_power;
   out["seed"] = o.seed;
   if (full) out["si_model"] = report.plan.si.describe();
+  if (simulate::scheme_traits(o).uses_scaling) {
+    const simulate::GainRange range =
+        simulate::sensor_gain_range(report.plan.setup, report.plan.si, o, 1);
+    out["gain_range"] = {range.worst(0), range.other(0)};
+    if (o.scheme == Scheme::tracking) out["gain_range_eta"] = {range.worst(1), range.other(1)};
+  }
   if (o.encoder) {
     out["alpha"] = o.encoder->alpha();
     out["beta"] = o.encoder->beta();

@@ -94,17 +94,15 @@ py::object run_without_gil(const api::SimulateRequest& request) {
   return to_python(report);
 }
 
-py::object simulate_scheme(const py::object& scheme, const py::object& lambda,
-                           const py::object& sigma_w2, const py::object& snr_db,
-                           const py::object& q, const py::object& r, const py::object& sigma_z2,
-                           const py::object& si_correlation, const py::object& alpha,
-                           const py::object& beta, const py::object& delta,
-                           const py::object& representative, const py::object& normalize,
-                           const py::object& encoder, const py::object& scaling,
-                           const py::object& l_range, const py::object& reference,
-                           const py::object& r_range, const py::object& mse_update,
-                           const py::object& decoder_prior, const py::object& runs,
-                           const py::object& horizon, const py::object& seed) {
+py::object simulate_scheme(
+    const py::object& scheme, const py::object& lambda, const py::object& sigma_w2,
+    const py::object& snr_db, const py::object& q, const py::object& r, const py::object& sigma_z2,
+    const py::object& si_correlation, const py::object& alpha, const py::object& beta,
+    const py::object& delta, const py::object& representative, const py::object& normalize,
+    const py::object& encoder, const py::object& scaling, const py::object& l_range,
+    const py::object& control_weight_range, const py::object& reference, const py::object& r_range,
+    const py::object& mse_update, const py::object& decoder_prior, const py::object& runs,
+    const py::object& horizon, const py::object& seed) {
   api::SimulateRequest request;
   request.scheme = optional_choice<simulate::Scheme>("scheme", scheme);
   request.control = control_arguments(lambda, sigma_w2, snr_db, q, r, sigma_z2, si_correlation);
@@ -114,6 +112,7 @@ py::object simulate_scheme(const py::object& scheme, const py::object& lambda,
   request.encoder = optional_choice<simulate::SensorCode>("encoder", encoder);
   request.scaling = optional_choice<simulate::Scaling>("scaling", scaling);
   request.l_range = optional_range("l_range", l_range);
+  request.control_weight_range = optional_range("control_weight_range", control_weight_range);
   request.reference = optional_real("reference", reference);
   request.r_range = optional_range("r_range", r_range);
   request.mse_update = optional_choice<simulate::MseUpdate>("mse_update", mse_update);
@@ -162,8 +161,9 @@ finite cost. The optimized case takes seconds per element.
       "si_correlation"_a = py::none(), "alpha"_a = py::none(), "beta"_a = py::none(),
       "delta"_a = py::none(), "representative"_a = "lattice", "normalize"_a = false,
       "encoder"_a = py::none(), "scaling"_a = py::none(), "l_range"_a = py::none(),
-      "reference"_a = py::none(), "r_range"_a = py::none(), "mse_update"_a = py::none(),
-      "decoder_prior"_a = py::none(), "runs"_a = 1024, "horizon"_a = 100, "seed"_a = 1,
+      "control_weight_range"_a = py::none(), "reference"_a = py::none(), "r_range"_a = py::none(),
+      "mse_update"_a = py::none(), "decoder_prior"_a = py::none(), "runs"_a = 1024,
+      "horizon"_a = 100, "seed"_a = 1,
       R"doc(Closed-loop Monte Carlo of Schemes 1-5 (simulate::simulate_closed_loop): the running average
 cost Jbar_t over independent runs, as `modjscc simulate` (its CSV rows, bit for bit). Scalar
 arguments only (one simulation per call); OpenMP threads over runs, results independent of
@@ -181,6 +181,10 @@ scaling         Schemes 4-5 with the modulo or linear code: "worst" (default: L_
                 R_t = R_max) or "random"
 l_range         the same schemes: the sensor's range of L_t as factors (low, high) of the
                 true L_t (or the CLI's text "1/3,3", the default)
+control_weight_range
+                the same schemes, instead of l_range: the sensor's gains lie between the LQR
+                gains of the control weights r' = high (the worst case) and r' = low, as the
+                authors' code for Figs. 4-5 derived them (e.g. (5/3, 15): r' in [q/3, 3q])
 reference       Scheme 5: the reference R_t (10)
 r_range         Scheme 5 with the modulo or linear code: the sensor's range of R_t as factors
                 (low, high) (1/3, 3)

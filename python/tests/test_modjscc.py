@@ -243,6 +243,11 @@ class CliEquality(unittest.TestCase):
                  r_range=(0.5, 2.0), runs=32, horizon=7),
             ["--scheme", "tracking", "--alpha", "0", "--beta", "1", "--delta", "3",
              "--reference", "5", "--r-range", "0.5,2", "--runs", "32", "--horizon", "7"])
+        self.check_simulation(
+            dict(scheme="uncertain", encoder="linear", scaling="random",
+                 control_weight_range=(5 / 3, 15), runs=40, horizon=9),
+            ["--scheme", "uncertain", "--encoder", "linear", "--scaling", "random",
+             "--control-weight-range", "1.6666666666666667,15", "--runs", "40", "--horizon", "9"])
 
     def test_version_matches_cli(self):
         self.assertEqual(modjscc.__version__, "0.1.0")

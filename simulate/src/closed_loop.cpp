@@ -60,6 +60,8 @@ void validate(const SimulationOptions& options) {
     throw missing_parameter(parameter_name("alpha") + ", " + parameter_name("beta") + ", " +
                             parameter_name("delta") + " are required by the modulo code");
   validate_factor_range("gain_range", options.gain_range);
+  if (options.control_weight_range)
+    validate_factor_range("control_weight_range", *options.control_weight_range);
   validate_factor_range("reference_range", options.reference_range);
   require_finite("reference", options.reference);
 }
@@ -167,6 +169,13 @@ std::string to_string(Scheme scheme) {
       return "tracking";
   }
   return "";
+}
+
+GainRange sensor_gain_range(const ControlSetup& setup, const SiModel& si,
+                            const SimulationOptions& options, int t) {
+  validate(options);
+  require_in_range("t", t, 1, options.horizon);
+  return LoopModel(setup, si, options).gain_range(t - 1);
 }
 
 SimulationResult simulate_closed_loop(const ControlSetup& setup, const SiModel& si,

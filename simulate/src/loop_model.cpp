@@ -7,8 +7,8 @@ namespace {
 
 // The LQR gains L_t (t = 1..T) of the horizon-T problem as row vectors on (X, eta); for the
 // regulation schemes the eta component is zero.
-std::vector<Eigen::RowVector2d> control_gains(const ControlSetup& setup, bool tracking,
-                                              int horizon) {
+std::vector<Eigen::RowVector2d> control_gains(const ControlSetup& setup, bool tracking, int horizon,
+                                              double r) {
   std::vector<Eigen::RowVector2d> gains(static_cast<std::size_t>(horizon));
   if (tracking) {
     const Eigen::Matrix2d A = integral_action_dynamics(setup.lambda());
@@ -16,15 +16,14 @@ std::vector<Eigen::RowVector2d> control_gains(const ControlSetup& setup, bool tr
     const Eigen::Matrix2d Q = setup.q() * Eigen::Matrix2d::Identity();
     Eigen::Matrix2d next = Q;  // S_{T+1}
     for (int t = horizon; t >= 1; --t) {
-      const VectorRiccatiSolution step = riccati_step(A, B, Q, setup.r(), next);
+      const VectorRiccatiSolution step = riccati_step(A, B, Q, r, next);
       gains[t - 1] = step.L;
       next = step.S;
     }
     return gains;
   }
-  const RiccatiSchedule schedule =
-      finite_horizon_riccati(setup.lambda(), std::vector<double>(horizon + 1, setup.q()),
-                             std::vector<double>(horizon, setup.r()));
+  const RiccatiSchedule schedule = finite_horizon_riccati(
+      setup.lambda(), std::vector<double>(horizon + 1, setup.q()), std::vector<double>(horizon, r));
   for (int t = 0; t < horizon; ++t) gains[t] = Eigen::RowVector2d(schedule.L[t], 0.0);
   return gains;
 }
@@ -63,10 +62,15 @@ LoopModel::LoopModel(const ControlSetup& setup, const SiModel& si, const Simulat
       options_(options),
       traits_(scheme_traits(options)),
       randomized_scaling_(traits_.uses_scaling && options.scaling == Scaling::randomized),
-      gains_(control_gains(setup, traits_.uses_reference, options.horizon)),
+      gains_(control_gains(setup, traits_.uses_reference, options.horizon, setup.r())),
       A_(integral_action_dynamics(setup.lambda())),
       two_sided_(setup.snr()),
       linear_(setup.snr()) {
+  if (traits_.uses_scaling && options.control_weight_range) {
+    const FactorRange& weights = *options.control_weight_range;
+    worst_gains_ = control_gains(setup, traits_.uses_reference, options.horizon, weights.high);
+    other_gains_ = control_gains(setup, traits_.uses_reference, options.horizon, weights.low);
+  }
   if (traits_.uses_modulo_code) {
     modulo_sensor_.emplace(*options.encoder);
     modulo_controller_.emplace(*options.encoder, setup.snr());
@@ -80,8 +84,13 @@ double LoopModel::closed_form_filtered_variance(const SharedVariances& v) const 
                                    traits_.sends_innovation ? v.predicted : v.power.state_power());
 }
 
+GainRange LoopModel::gain_range(int t) const {
+  if (!worst_gains_.empty()) return {worst_gains_[t], other_gains_[t]};
+  return {options_.gain_range.low * gain(t), options_.gain_range.high * gain(t)};
+}
+
 Assumption LoopModel::worst_case(int t) const {
-  return {options_.gain_range.low * gain(t),
+  return {gain_range(t).worst,
           traits_.uses_reference ? options_.reference_range.high * options_.reference : 0.0};
 }
 
@@ -89,7 +98,12 @@ Assumption LoopModel::assumption(int t, RandomStream& scaling) const {
   Assumption assumed = worst_case(t);
   if (randomized_scaling_) {
     const FactorRange& gains = options_.gain_range;
-    assumed.gain = scaling.uniform(gains.low, gains.high) * gain(t);
+    if (worst_gains_.empty()) {
+      assumed.gain = scaling.uniform(gains.low, gains.high) * gain(t);
+    } else {  // a point of the segment between the two gains (vectors for Scheme 5)
+      const GainRange range = gain_range(t);
+      assumed.gain = range.worst + scaling.uniform(0.0, 1.0) * (range.other - range.worst);
+    }
     if (traits_.uses_reference_range) {
       const FactorRange& references = options_.reference_range;
       assumed.reference = scaling.uniform(references.low, references.high) * options_.reference;

@@ -75,6 +75,8 @@ class LoopModel {
   bool shared_recursion_depends_on_draws() const {
     return randomized_scaling_ && traits_.code == SensorCode::linear;
   }
+  // The ends of the sensor's gain range at step t (0-based), worst case first.
+  GainRange gain_range(int t) const;
   // What the sensor assumes at step t: the worst case, or its draws at randomized scaling.
   Assumption worst_case(int t) const;
   Assumption assumption(int t, RandomStream& scaling) const;
@@ -96,6 +98,8 @@ class LoopModel {
   SchemeTraits traits_;
   bool randomized_scaling_;  // the sensor draws its L_t (and R_t) at each step
   std::vector<Eigen::RowVector2d> gains_;
+  // With control_weight_range: the gains of r' = high (the worst case) and of r' = low.
+  std::vector<Eigen::RowVector2d> worst_gains_, other_gains_;
   Eigen::Matrix2d A_;
   TwoSidedController two_sided_;
   LinearController linear_;

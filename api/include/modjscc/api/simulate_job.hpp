@@ -21,6 +21,8 @@ struct SimulateRequest {
   std::optional<simulate::SensorCode> encoder;          ///< Schemes 4-5 (modulo)
   std::optional<simulate::Scaling> scaling;             ///< Schemes 4-5 (worst)
   std::optional<simulate::FactorRange> l_range;         ///< Schemes 4-5 (1/3, 3)
+  /// Schemes 4-5, instead of l_range: the LQR gains of the control weights r' in [A, B]
+  std::optional<simulate::FactorRange> control_weight_range;
   std::optional<double> reference;                      ///< Scheme 5 (10)
   std::optional<simulate::FactorRange> r_range;         ///< Scheme 5 (1/3, 3)
   std::optional<simulate::MseUpdate> mse_update;        ///< Scheme 3 (sdr)
@@ -72,7 +74,8 @@ SimulateReport run_simulation(SimulationPlan plan, const SimulationHooks& hooks 
 
 /// scheme, runs, horizon, cost_mean, cost_stderr, predicted_cost (at t = T; null where there
 /// is no prediction), prediction, channel_power, seed, and alpha, beta, delta, representative
-/// when the modulo code runs. Full gives the whole curves instead (t, cost_mean, cost_stderr,
+/// when the modulo code runs; where the sensor has a gain range (Schemes 4-5), gain_range:
+/// [worst, other] of L_1's state component (and for Scheme 5 gain_range_eta). Full gives the whole curves instead (t, cost_mean, cost_stderr,
 /// predicted_cost as lists) and adds si_model.
 Json to_json(const SimulateReport& report, Detail detail = Detail::standard);
 

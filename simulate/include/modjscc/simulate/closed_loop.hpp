@@ -7,6 +7,7 @@
 /// Each run draws from its own streams (random_streams.hpp) and runs are summed in run order,
 /// so the output is byte-identical for any number of OpenMP threads.
 
+#include <Eigen/Core>
 #include <cstdint>
 #include <functional>
 #include <optional>
@@ -62,10 +63,15 @@ struct SimulationCheckpoint {
 /// scheme_traits() says (a field it does not read is ignored, but still validated).
 struct SimulationOptions {
   Scheme scheme = Scheme::modulo;
-  SensorCode code = SensorCode::modulo;       ///< Schemes 4-5 (SchemeTraits::uses_code)
-  std::optional<ModuloEncoder> encoder;       ///< required where SchemeTraits::uses_modulo_code
-  Scaling scaling = Scaling::worst_case;      ///< SchemeTraits::uses_scaling
-  FactorRange gain_range{1.0 / 3, 3.0};       ///< L_t in [low L_t, high L_t] (uses_scaling)
+  SensorCode code = SensorCode::modulo;   ///< Schemes 4-5 (SchemeTraits::uses_code)
+  std::optional<ModuloEncoder> encoder;   ///< required where SchemeTraits::uses_modulo_code
+  Scaling scaling = Scaling::worst_case;  ///< SchemeTraits::uses_scaling
+  FactorRange gain_range{1.0 / 3, 3.0};   ///< L_t in [low L_t, high L_t] (uses_scaling)
+  /// Instead of gain_range (uses_scaling): the sensor's gains lie between the LQR gains of the
+  /// control weights r' = high and r' = low (absolute weights), step by step, as the authors'
+  /// code for Figs. 4-5 derived them (SPEC §4); worst case takes the first (the smaller gain),
+  /// randomized a uniform point between the two (vectors for Scheme 5, one draw per step).
+  std::optional<FactorRange> control_weight_range;
   double reference = 10;                      ///< R_t (SchemeTraits::uses_reference)
   FactorRange reference_range{1.0 / 3, 3.0};  ///< R_t in [low R_t, high R_t] (uses_reference_range)
   MseUpdate mse_update = MseUpdate::sdr;      ///< Scheme 3 (SchemeTraits::uses_mse_update)
@@ -139,6 +145,15 @@ struct SimulationResult {
   double channel_power = 0;            ///< mean E[A_t^2] over runs and steps
   std::string prediction;              ///< what predicted_cost is, or why there is none
 };
+
+/// The sensor's range of the gain at step `t` (1-based) as `options` set it: the gains at the
+/// two ends (row vectors on (X, eta); eta's component 0 for Scheme 4), worst case first.
+struct GainRange {
+  Eigen::RowVector2d worst, other;
+};
+/// Throws invalid_parameter for t outside [1, horizon] or a range as simulate_closed_loop does.
+GainRange sensor_gain_range(const ControlSetup& setup, const SiModel& si,
+                            const SimulationOptions& options, int t);
 
 /// Runs the simulation in parallel over runs (OpenMP). Throws invalid_parameter for an option
 /// out of its range (runs, horizon, a range not 0 < low <= high, a reference not finite, a
