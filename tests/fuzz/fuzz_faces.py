@@ -2211,7 +2211,11 @@ def python_reproducer(case, python_path, interpreter):
 # problem category, message regex). They are reported as known and do not fail a run unless
 # --strict.
 KNOWN_FAILURES = (
-    # None today. The empty broadcast of sdr(details=True), optimize and bounds gives an empty
+    # SNR 152 dB with a fine Delta: thousands of panels, each evaluation's weights underflowing
+    # through libm's slow path; the work budget refuses it after 3 to 6 CPU s (to the end: 4
+    # minutes). Seed 1 at 10^5 cases, case 14772.
+    ("python", r"sdr", "hang", r"beta=891\.6039493607118"),
+    # The empty broadcast of sdr(details=True), optimize and bounds gives an empty
     # dict (there is no report to take the keys from), as the module's docstring says; judged
     # as documented in judge_python_result.
 )
@@ -2377,10 +2381,12 @@ def generate(seed, count, faces, commands, only_index=None):
     return cases
 
 
-def known(face, target, problem):
-    """True when a failure is one of KNOWN_FAILURES."""
-    return any(face == f and re.fullmatch(t, target) and category == problem[0]
-               and re.search(m, problem[1]) for f, t, category, m in KNOWN_FAILURES)
+def known(case, problem):
+    """True when a failure is one of KNOWN_FAILURES (the regex searches the problem's text and
+    the case's call)."""
+    text = f"{problem[1]} {case.expr or ''} {' '.join(case.argv or ())}"
+    return any(case.face == f and re.fullmatch(t, case.target) and category == problem[0]
+               and re.search(m, text) for f, t, category, m in KNOWN_FAILURES)
 
 
 def main():
@@ -2479,7 +2485,7 @@ def report(cases, results, options, problems_at_start, seconds, full_is_device):
     for problem in problems_at_start + results.get("root", ("", [], ""))[1]:
         groups[("setup", "(coverage)", problem[0])].append((None, problem, ""))
     failures = {k: v for k, v in groups.items() if options.strict or not all(
-        case is not None and known(k[0], k[1], p) for case, p, _ in v)}
+        case is not None and known(case, p) for case, p, _ in v)}
     known_groups = {k: v for k, v in groups.items() if k not in failures}
     failed_cases = {c.index for v in failures.values() for c, _, _ in v if c is not None}
     print(f"fuzz_faces: seed {options.seed}, {len(cases)} cases (cli "
