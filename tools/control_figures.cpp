@@ -20,24 +20,33 @@ namespace {
 struct FigureFlags {
   api::ControlFigureRequest request;
   std::string out = ".";
-  bool quiet = false;
+  bool quiet = false, json = false;
 };
 
-std::string csv_text(const api::ControlFigureReport& report, const api::FigurePanel& panel) {
+// Runs and horizon of a panel's curves (all alike), 0 when none was drawn.
+std::pair<long, long> runs_and_horizon(const api::FigurePanel& panel) {
+  if (panel.curves.empty()) return {0, 0};
+  const simulate::SimulationOptions& o = panel.curves.front().report.plan.options;
+  return {o.runs, o.horizon};
+}
+
+std::string csv_text(const api::FigurePanel& panel) {
+  const auto [runs, horizon] = runs_and_horizon(panel);
   std::string csv = "# " + provenance_line() + "\n# " + panel.title + "\n# runs " +
-                    std::to_string(report.runs) + ", horizon " + std::to_string(report.horizon) +
+                    std::to_string(runs) + ", horizon " + std::to_string(horizon) +
                     ", seed 1 for every curve (common random numbers)\n";
   for (const api::FigureCurve& curve : panel.curves)
     csv += "# " + curve.column + ": " + curve.title + " | " + api::describe(curve.report.plan) +
            " | " + api::power_text(curve.report.result) + "\n";
   for (const std::string& line : panel.findings) csv += "# " + line + "\n";
+  if (!panel.verdict.empty()) csv += "# verdict: " + panel.verdict + "\n";
   csv += "t";
   for (const api::FigureCurve& curve : panel.curves) {
     csv += "," + curve.column + "_mean," + curve.column + "_stderr";
     if (!curve.report.result.predicted_cost.empty()) csv += "," + curve.column + "_predicted";
   }
   csv += "\n";
-  for (long t = 0; t < report.horizon; ++t) {
+  for (long t = 0; t < horizon; ++t) {
     csv += std::to_string(t + 1);
     for (const api::FigureCurve& curve : panel.curves) {
       const simulate::SimulationResult& r = curve.report.result;
@@ -49,42 +58,106 @@ std::string csv_text(const api::ControlFigureReport& report, const api::FigurePa
   return csv;
 }
 
+// The colour of a curve by its code: the two-sided benchmark, the linear code, the modulo code
+// (the optimized coefficients apart).
+const char* color_of(const std::string& column) {
+  if (column.rfind("two_sided", 0) == 0) return "#7b3294";
+  if (column.rfind("linear", 0) == 0) return "#1f78b4";
+  if (column == "modulo_optimized") return "#33a02c";
+  return "#e6550d";
+}
+
+// Breaks a title at ", " into lines of at most `width` characters.
+std::string wrapped(const std::string& text, std::size_t width = 95) {
+  std::string out, line;
+  std::size_t from = 0;
+  while (from < text.size()) {
+    std::size_t to = text.find(", ", from);
+    const std::string piece = text.substr(from, to == std::string::npos ? to : to + 2 - from);
+    if (!line.empty() && line.size() + piece.size() > width) {
+      out += line + "\n";
+      line.clear();
+    }
+    line += piece;
+    from = to == std::string::npos ? text.size() : to + 2;
+  }
+  return out + line;
+}
+
+// Each curve's legend entry, saying where it lies under an earlier one (within 0.4% of the
+// plot's height everywhere: closer than the line width).
+std::vector<std::string> legend_titles(const api::FigurePanel& panel) {
+  std::vector<std::vector<double>> db;
+  double low = 1e300, high = -1e300;
+  for (const api::FigureCurve& curve : panel.curves) {
+    db.emplace_back();
+    for (double cost : curve.report.result.cost_mean) {
+      db.back().push_back(to_db(cost));
+      low = std::min(low, db.back().back());
+      high = std::max(high, db.back().back());
+    }
+  }
+  std::vector<std::string> titles;
+  for (std::size_t i = 0; i < panel.curves.size(); ++i) {
+    std::string title = panel.curves[i].title;
+    if (api::over_power(panel.curves[i].report.result)) title += " [E[A²] > 1]";
+    for (std::size_t j = 0; j < i; ++j) {
+      double apart = 0;
+      for (std::size_t t = 0; t < db[i].size(); ++t)
+        apart = std::max(apart, std::abs(db[i][t] - db[j][t]));
+      if (apart < 0.004 * (high - low)) {
+        title += " (under " + panel.curves[j].column + ")";
+        break;
+      }
+    }
+    titles.push_back(title);
+  }
+  return titles;
+}
+
 void draw(const GnuplotPicture& picture, const api::FigurePanel& panel) {
-  static const char* colors[] = {"#000000", "#1f77b4", "#d62728", "#2ca02c", "#9467bd",
-                                 "#ff7f0e", "#8c564b", "#e377c2", "#17becf", "#7f7f7f"};
   std::ostringstream script;
   script.precision(10);
-  std::string wrapped = panel.title;  // one line per clause
-  for (std::size_t at = wrapped.find("; "); at != std::string::npos; at = wrapped.find("; "))
-    wrapped.replace(at, 2, "\n");
-  script << picture.preamble() << "set title " << gnuplot_quoted(wrapped) << " noenhanced\n"
-         << "set xlabel 't'\nset ylabel 'average cost Jbar_t (dB)' noenhanced\nset grid\n"
-         << "set key below noenhanced\n";
+  const std::string title =
+      wrapped(panel.title) + (panel.verdict.empty() ? "" : "\n" + wrapped(panel.verdict));
+  script << picture.preamble() << "set title " << gnuplot_quoted(title) << " noenhanced\n"
+         << "set xlabel 't'\nset ylabel 'average cost J̄_t (dB)' noenhanced\nset grid\n"
+         << "set key below noenhanced\nset style fill transparent solid 0.18 noborder\n";
   for (std::size_t i = 0; i < panel.curves.size(); ++i) {
     script << "$c" << i << " << EOD\n";
-    const auto& mean = panel.curves[i].report.result.cost_mean;
-    for (std::size_t t = 0; t < mean.size(); ++t) script << t + 1 << ' ' << to_db(mean[t]) << '\n';
+    const auto& r = panel.curves[i].report.result;
+    for (std::size_t t = 0; t < r.cost_mean.size(); ++t) {
+      const double mean = r.cost_mean[t], se = r.cost_stderr[t];
+      script << t + 1 << ' ' << to_db(mean) << ' ' << to_db(std::max(mean - se, mean * 1e-3))
+             << ' ' << to_db(mean + se) << '\n';
+    }
     script << "EOD\n";
   }
+  const std::vector<std::string> titles = legend_titles(panel);
   script << "plot ";
+  // Standard-error bands first, then the lines: worst case (and shortcuts) dashed.
   for (std::size_t i = 0; i < panel.curves.size(); ++i)
-    script << (i ? ", \\\n     " : "") << "$c" << i << " using 1:2 with lines lw 2 "
-           << (panel.curves[i].dashed ? "dt 2 " : "") << "lc rgb '" << colors[i % 10] << "' title "
-           << gnuplot_quoted(panel.curves[i].title);
+    script << (i ? ", \\\n     " : "") << "$c" << i << " using 1:3:4 with filledcurves lc rgb '"
+           << color_of(panel.curves[i].column) << "' notitle";
+  for (std::size_t i = 0; i < panel.curves.size(); ++i)
+    script << ", \\\n     $c" << i << " using 1:2 with lines lw 2 "
+           << (panel.curves[i].dashed ? "dt (8,5) " : "dt solid ") << "lc rgb '"
+           << color_of(panel.curves[i].column) << "' title " << gnuplot_quoted(titles[i]);
   script << "\n";
   picture.draw(script.str());
 }
 
-void print_summary(const api::ControlFigureReport& report, const api::FigurePanel& panel,
-                   const std::string& stem) {
-  std::cout << report.info.name << " (" << panel.si.describe()
-            << "), Jbar_T at T = " << report.horizon << ", " << report.runs << " runs:\n";
+void print_summary(const api::FigurePanel& panel, const std::string& stem) {
+  const auto [runs, horizon] = runs_and_horizon(panel);
+  std::cout << panel.stem << " (" << panel.si.describe() << "), Jbar_T at T = " << horizon
+            << ", " << runs << " runs:\n";
   for (const api::FigureCurve& curve : panel.curves)
     std::cout << "  " << curve.column
               << std::string(26 - std::min<std::size_t>(25, curve.column.size()), ' ')
               << api::level_text(curve.report.result) << ", "
               << api::power_text(curve.report.result) << "\n";
   for (const std::string& line : panel.findings) std::cout << "  " << line << "\n";
+  if (!panel.verdict.empty()) std::cout << "  verdict: " << panel.verdict << "\n";
   std::cout << "  wrote " << stem << ".csv and " << stem << ".png\n";
 }
 
@@ -107,10 +180,11 @@ void run_figure(const FigureFlags& flags) {
   std::filesystem::create_directories(flags.out);
   for (const api::FigurePanel& panel : report.panels) {
     const std::string stem = stem_of(panel);
-    write_output(stem + ".csv", csv_text(report, panel));
+    write_output(stem + ".csv", csv_text(panel));
     draw(GnuplotPicture("out", stem + ".png"), panel);
-    print_summary(report, panel, stem);
+    if (!flags.json) print_summary(panel, stem);
   }
+  if (flags.json) write_stdout(api::to_json(report).dump() + "\n");
 }
 
 }  // namespace
@@ -125,10 +199,29 @@ void add_control_figure_commands(CLI::App& reproduce) {
                          "authors computed it) and with model (a) at the caption's sigma_Z^2, "
                          "plus the project's optimized coefficients; CSV and PNG");
     add_text(*command, "out", flags->out, "folder for the CSV and PNG files");
+    const bool uncertain = figure.figure != api::ControlFigure::fig3;
     add_integer(*command, "runs", flags->request.runs, 2, 1L << 24,
-                "independent runs, in [2, 16777216]");
+                uncertain ? "independent runs of every curve, in [2, 16777216] (default: the "
+                            "authors' for the published curves, 1024 for the others)"
+                          : "independent runs, in [2, 16777216]")
+        ->default_str(uncertain ? "" : "1024");
     add_integer(*command, "horizon", flags->request.horizon, 1, 100000,
-                "horizon T, in [1, 100000]");
+                uncertain ? "horizon T of every curve, in [1, 100000] (default: the authors' for "
+                            "the published curves, 200 for the others)"
+                          : "horizon T, in [1, 100000]")
+        ->default_str(uncertain ? "" : "200");
+    if (uncertain)
+      add_choice<api::FigureMode>(
+          *command, "as", flags->request.as,
+          "published (the authors' code, SPEC §4: their gain range, shared draws, shortcuts, "
+          "horizon and runs; compared with the published figure at t = 100, 128), stated (the "
+          "schemes as the paper states them, at the authors' and the caption's gain range, SI "
+          "models (b) and (a)) or both")
+          ->default_str("both");
+    command->add_flag("--json", flags->json,
+                      "print one JSON object {\"figure\", \"curves\": [...]} (each curve's "
+                      "label, as, encoder, scaling, gain_range, channel_power, cost_db and "
+                      "cost_stderr_db for t = 1..T) instead of the summary");
     command->add_flag("--quiet", flags->quiet, "no progress bar on stderr");
     command->callback([flags] { run_figure(*flags); });
   }

@@ -77,6 +77,22 @@ void add_range(CLI::App& command, const std::string& field, Target& target, cons
   if (!shown_default.empty()) option->default_str(shown_default);
 }
 
+// One flag per authors' shortcut (api::shortcut_switches()), its value kept as typed for the
+// request layer to check.
+void add_shortcut_flags(CLI::App& command, api::ShortcutValues& values) {
+  for (const api::ShortcutSwitch& s : api::shortcut_switches()) {
+    std::string words;
+    for (const std::string& word : s.words) words += (words.empty() ? "" : "|") + word;
+    command
+        .add_option_function<std::string>(
+            flag_of(s.name), [&values, name = s.name](const std::string& text) { values[name] = text; },
+            "the authors' shortcut (SPEC §4): " + s.help)
+        ->type_name(words.empty() ? "FACTOR" : words)
+        ->default_str(s.stated)
+        ->group("The authors' shortcuts (Figs. 4-5; defaults: the schemes as stated)");
+  }
+}
+
 }  // namespace
 
 void add_simulate_command(CLI::App& app) {
@@ -121,6 +137,13 @@ void add_simulate_command(CLI::App& app) {
       "Schemes 4-5: prediction (N(Xhat_{t|t-1}, P_{t|t-1}), the scheme as stated) or authors "
       "(N(0, P_X), ignoring the prediction, as the authors' code did)")
       ->default_str("prediction");
+  add_choice<simulate::PxRecursion>(
+      *command, "px_recursion", request.px_recursion,
+      "Schemes 4-5: the P_X the sensor scales by: compound (the paper's recursion read "
+      "literally, from its own previous P_X), current-step (the assumed gain for this step only, "
+      "from the true past) or oracle (the true E[X_t^2]: a benchmark no sensor has)")
+      ->default_str("compound");
+  add_shortcut_flags(*command, request.shortcuts);
   add_integer(*command, "runs", request.runs, 2, 1L << 24, "independent runs R, in [2, 16777216]");
   add_integer(*command, "horizon", request.horizon, 1, 100000, "horizon T, in [1, 100000]");
   add_parsed(*command, "seed", request.seed, api::parse_unsigned, "seed of all random streams")

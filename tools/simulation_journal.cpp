@@ -43,9 +43,10 @@ std::optional<simulate::SimulationCheckpoint> SimulationJournal::load(int horizo
   std::string line;
   std::getline(lines, line);
   std::istringstream head(line);
-  std::string power;
-  head >> state.runs_done >> power;
+  std::string power, power_squares;
+  head >> state.runs_done >> power >> power_squares;
   state.power_total = std::strtod(power.c_str(), nullptr);
+  state.power_squares = std::strtod(power_squares.c_str(), nullptr);
   for (int t = 0; t < horizon && std::getline(lines, line); ++t) {
     const std::size_t space = line.find(' ');
     if (space == std::string::npos) break;
@@ -59,7 +60,8 @@ std::optional<simulate::SimulationCheckpoint> SimulationJournal::load(int horizo
 
 void SimulationJournal::save(const simulate::SimulationCheckpoint& state) const {
   std::string text =
-      signature_ + "\n" + std::to_string(state.runs_done) + " " + hex(state.power_total) + "\n";
+      signature_ + "\n" + std::to_string(state.runs_done) + " " + hex(state.power_total) + " " +
+      hex(state.power_squares) + "\n";
   for (std::size_t t = 0; t < state.mean.size(); ++t)
     text += hex(state.mean[t]) + " " + hex(state.squares[t]) + "\n";
   write_output(path_, text + "checksum " + checksum(text) + "\n");

@@ -48,9 +48,12 @@ void require_read_options(const SimulateRequest& r) {
                                  parameter_name("control_weight_range") +
                                  " exclude each other: give the sensor's gain range one way");
   require_read(r.decoder_prior, "decoder_prior", traits.uses_decoder_prior, r, traits);
+  require_read(r.px_recursion, "px_recursion", traits.uses_scaling, r, traits);
   require_read(r.reference, "reference", traits.uses_reference, r, traits);
   require_read(r.r_range, "r_range", traits.uses_reference_range, r, traits);
   require_read(r.mse_update, "mse_update", traits.uses_mse_update, r, traits);
+  simulate::Shortcuts checked;
+  apply_shortcuts(r.shortcuts, traits, scheme_words(r, traits), checked);
   if (r.coefficients.given() && !traits.uses_modulo_code)
     throw conflicting_parameters(parameter_name("alpha") + ", " + parameter_name("beta") + " and " +
                                  parameter_name("delta") + " set the modulo code, which " +
@@ -101,6 +104,9 @@ SimulationPlan plan_simulation(const SimulateRequest& request) {
   o.reference_range = request.r_range.value_or(o.reference_range);
   o.mse_update = request.mse_update.value_or(o.mse_update);
   o.decoder_prior = request.decoder_prior.value_or(o.decoder_prior);
+  o.px_recursion = request.px_recursion.value_or(o.px_recursion);
+  const simulate::SchemeTraits traits = simulate::scheme_traits(o);
+  apply_shortcuts(request.shortcuts, traits, scheme_words(request, traits), o.shortcuts);
   o.runs = static_cast<int>(request.runs);
   o.horizon = static_cast<int>(request.horizon);
   o.seed = request.seed;
@@ -130,6 +136,8 @@ std::string describe(const SimulationPlan& plan) {
     if (options.scheme == Scheme::tracking)
       out << ", R_t = " << options.reference << " in [" << options.reference_range.low << ", "
           << options.reference_range.high << "] R_t";
+    if (options.px_recursion != simulate::PxRecursion::compound)
+      out << ", P_X: " << choice_name(options.px_recursion);
     if (options.decoder_prior == simulate::DecoderPrior::state_power)
       out << ", the authors' decoder prior N(0, P_X)";
   }
@@ -141,6 +149,8 @@ std::string describe(const SimulationPlan& plan) {
         << ", E[A^2] = " << quadrature::encoder_power(*options.encoder);
     out.precision(6);
   }
+  if (options.shortcuts.any())
+    out << " | the authors' shortcuts: " << describe_shortcuts(options.shortcuts);
   if (options.scheme == Scheme::modulo &&
       options.mse_update == simulate::MseUpdate::linear_minus_1db)
     out << " | P_{t|t}: the authors' shortcut, linear MSE lowered by 1 dB";
@@ -160,6 +170,9 @@ std::string signature(const SimulationPlan& plan) {
                        o.reference_range.low, o.reference_range.high})
     text += " " + number17(value);
   text += plan.si.is_correlation_model() ? " correlation" : " sensor-noise";
+  if (o.px_recursion != simulate::PxRecursion::compound)  // older journals keep their signature
+    text += " px " + choice_name(o.px_recursion);
+  if (o.shortcuts.any()) text += " shortcuts " + describe_shortcuts(o.shortcuts);
   if (o.control_weight_range)  // only then, so that older journals keep their signature
     text += " weights " + number17(o.control_weight_range->low) + " " +
             number17(o.control_weight_range->high);
@@ -211,6 +224,7 @@ Json to_json(const SimulateReport& report, Detail detail) {
   }
   out["prediction"] = r.prediction;
   out["channel_power"] = r.channel_power;
+  out["channel_power_stderr"] = r.channel_power_stderr;
   out["seed"] = o.seed;
   if (full) out["si_model"] = report.plan.si.describe();
   if (simulate::scheme_traits(o).uses_scaling) {

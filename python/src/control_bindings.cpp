@@ -94,6 +94,22 @@ py::object run_without_gil(const api::SimulateRequest& request) {
   return to_python(report);
 }
 
+// {name: value} -> the request's shortcut values as text (numbers in shortest round-trip form).
+api::ShortcutValues shortcut_values(const py::object& given) {
+  api::ShortcutValues values;
+  if (given.is_none()) return values;
+  if (!py::isinstance<py::dict>(given))
+    throw invalid_parameter("shortcuts", py::str(py::repr(given)).cast<std::string>(),
+                            "a dict {name: value}", "is not a dict");
+  for (const auto& [key, value] : given.cast<py::dict>()) {
+    const std::string name = py::str(key).cast<std::string>();
+    values[name] = py::isinstance<py::str>(value)
+                       ? value.cast<std::string>()
+                       : py::str(py::repr(value)).cast<std::string>();
+  }
+  return values;
+}
+
 py::object simulate_scheme(
     const py::object& scheme, const py::object& lambda, const py::object& sigma_w2,
     const py::object& snr_db, const py::object& q, const py::object& r, const py::object& sigma_z2,
@@ -101,8 +117,9 @@ py::object simulate_scheme(
     const py::object& delta, const py::object& representative, const py::object& normalize,
     const py::object& encoder, const py::object& scaling, const py::object& l_range,
     const py::object& control_weight_range, const py::object& reference, const py::object& r_range,
-    const py::object& mse_update, const py::object& decoder_prior, const py::object& runs,
-    const py::object& horizon, const py::object& seed) {
+    const py::object& mse_update, const py::object& decoder_prior, const py::object& px_recursion,
+    const py::object& shortcuts, const py::object& runs, const py::object& horizon,
+    const py::object& seed) {
   api::SimulateRequest request;
   request.scheme = optional_choice<simulate::Scheme>("scheme", scheme);
   request.control = control_arguments(lambda, sigma_w2, snr_db, q, r, sigma_z2, si_correlation);
@@ -117,6 +134,8 @@ py::object simulate_scheme(
   request.r_range = optional_range("r_range", r_range);
   request.mse_update = optional_choice<simulate::MseUpdate>("mse_update", mse_update);
   request.decoder_prior = optional_choice<simulate::DecoderPrior>("decoder_prior", decoder_prior);
+  request.px_recursion = optional_choice<simulate::PxRecursion>("px_recursion", px_recursion);
+  request.shortcuts = shortcut_values(shortcuts);
   request.runs = integer_argument("runs", runs);
   request.horizon = integer_argument("horizon", horizon);
   request.seed = seed_argument(seed);
@@ -162,8 +181,8 @@ finite cost. The optimized case takes seconds per element.
       "delta"_a = py::none(), "representative"_a = "lattice", "normalize"_a = false,
       "encoder"_a = py::none(), "scaling"_a = py::none(), "l_range"_a = py::none(),
       "control_weight_range"_a = py::none(), "reference"_a = py::none(), "r_range"_a = py::none(),
-      "mse_update"_a = py::none(), "decoder_prior"_a = py::none(), "runs"_a = 1024,
-      "horizon"_a = 100, "seed"_a = 1,
+      "mse_update"_a = py::none(), "decoder_prior"_a = py::none(), "px_recursion"_a = py::none(),
+      "shortcuts"_a = py::none(), "runs"_a = 1024, "horizon"_a = 100, "seed"_a = 1,
       R"doc(Closed-loop Monte Carlo of Schemes 1-5 (simulate::simulate_closed_loop): the running average
 cost Jbar_t over independent runs, as `modjscc simulate` (its CSV rows, bit for bit). Scalar
 arguments only (one simulation per call); OpenMP threads over runs, results independent of
@@ -189,8 +208,17 @@ reference       Scheme 5: the reference R_t (10)
 r_range         Scheme 5 with the modulo or linear code: the sensor's range of R_t as factors
                 (low, high) (1/3, 3)
 mse_update      Scheme 3's P_{t|t}: "sdr" (default) or "authors" (linear MSE lowered by 1 dB)
+px_recursion    Schemes 4-5 with the modulo or linear code: the P_X the sensor scales by,
+                "compound" (default: the paper's recursion from its own previous P_X),
+                "current_step" (the assumed gain for this step only, from the true past) or
+                "oracle" (the true E[X_t^2], a benchmark)
 decoder_prior   Schemes 4-5 with the modulo or linear code: "prediction" (default) or
                 "authors" (N(0, P_X))
+shortcuts       the authors' shortcuts for Figs. 4-5 as a dict {name: value}, the names and
+                values of the CLI's flags (`modjscc simulate --help`): first_state,
+                si_noise, linear_mse_factor, modulo_mse, power_factor,
+                reference_at_sensor, decoder_si, tracking_cost, eta_start, draw; e.g.
+                {"si_noise": "state-power", "power_factor": 1.65}
                 An option the scheme does not read raises ConflictingParameters.
 runs, horizon   R in [2, 2^24] runs of T in [1, 100000] steps
 seed            seed of all random streams

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <exception>
 #include <stdexcept>
+#include <utility>
 
 #include "loop_model.hpp"
 #include "loop_run.hpp"
@@ -53,7 +54,22 @@ void validate_factor_range(const std::string& name, const FactorRange& range) {
                           "is not a range LOW,HIGH of finite factors with 0 < LOW <= HIGH");
 }
 
+// The shortcuts' numbers in range, and each where its code can take it.
+void validate(const Shortcuts& s, const SchemeTraits& traits) {
+  for (auto [name, factor] : {std::pair{"linear_mse_factor", s.linear_mse_factor},
+                              std::pair{"power_factor", s.power_factor}})
+    if (!(factor > 0 && factor <= 100)) throw invalid_parameter(name, factor, "(0, 100]");
+  if (s.decoder_si == DecoderSi::synthetic && !(traits.uses_modulo_code && traits.uses_scaling))
+    throw conflicting_parameters(parameter_name("decoder_si") +
+                                 " synthetic is the modulo decoder's of Schemes 4-5 only");
+  if (s.decoder_si == DecoderSi::none && traits.code == SensorCode::modulo)
+    throw conflicting_parameters(parameter_name("decoder_si") +
+                                 " none is for the linear and two-sided codes: the modulo code "
+                                 "cannot be decoded without SI");
+}
+
 void validate(const SimulationOptions& options) {
+  validate(options.shortcuts, scheme_traits(options));
   require_in_range("runs", options.runs, 2, max_runs);
   require_in_range("horizon", options.horizon, 1, max_horizon);
   if (scheme_traits(options).uses_modulo_code && !options.encoder)
@@ -91,6 +107,10 @@ std::string prediction_kind(const SimulationOptions& o, const SchemeTraits& trai
 void predict(const LoopModel& model, const SdrSchedule& schedule, SimulationResult& result) {
   const SimulationOptions& options = model.options();
   result.prediction = prediction_kind(options, model.traits());
+  if (options.shortcuts.any()) {
+    result.prediction = "none: the authors' shortcuts are on";
+    return;
+  }
   if (result.prediction.empty()) {
     result.prediction = options.scheme == Scheme::tracking
                             ? "none: Scheme 5 has no closed-form cost"
@@ -135,6 +155,14 @@ void simulate_runs(const LoopModel& model, const SdrSchedule& schedule, RunAccum
 }
 
 }  // namespace
+
+bool Shortcuts::any() const {
+  return first_state != FirstState::plant_noise || si_noise != SiNoise::prediction ||
+         linear_mse_factor != 1 || modulo_mse != ModuloMse::posterior || power_factor != 1 ||
+         reference_at_sensor != ReferenceAtSensor::range || decoder_si != DecoderSi::real ||
+         tracking_cost != TrackingCost::tracking_error || eta_start != EtaStart::zero ||
+         draw != Draw::per_run;
+}
 
 SchemeTraits scheme_traits(Scheme scheme, SensorCode code) {
   SchemeTraits traits;

@@ -1,5 +1,9 @@
 #include "loop_model.hpp"
 
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
 #include "modjscc/core/riccati.hpp"
 
 namespace modjscc::simulate {
@@ -35,25 +39,46 @@ struct CodedSource {
 
 }  // namespace
 
-SensorPowerModel::SensorPowerModel(double sigma_w2) : noise_(sigma_w2) {
-  moment_ << sigma_w2, 0, 0, 0;  // z_1 = (W_0, 0)
+SensorPowerModel::SensorPowerModel(double sigma_w2, PxRecursion recursion, double eta_1)
+    : noise_(sigma_w2), recursion_(recursion), reported_(sigma_w2) {
+  assumed_.mean << 0, eta_1;
+  assumed_.second << sigma_w2, 0, 0, eta_1 * eta_1;  // z_1 = (W_0, eta_1)
+  true_ = assumed_;
+}
+
+SensorPowerModel::Moments SensorPowerModel::step(const Moments& from, const Eigen::Matrix2d& A,
+                                                 const Eigen::RowVector2d& gain, double reference,
+                                                 double filtered, double eta_filtered) const {
+  const Eigen::Vector2d B = integral_action_input();
+  const Eigen::Matrix2d F = A - B * gain;
+  const Eigen::Matrix2d error = Eigen::Vector2d(filtered, eta_filtered).asDiagonal();
+  const Eigen::Matrix2d feedback = B * gain;  // B L'
+  const Eigen::Vector2d shift(0.0, reference);
+  Eigen::Matrix2d next = F * from.second * F.transpose() + feedback * error * feedback.transpose() +
+                         F * error * feedback.transpose() + feedback * error * F.transpose() +
+                         F * from.mean * shift.transpose() +
+                         shift * from.mean.transpose() * F.transpose() + shift * shift.transpose();
+  next(0, 0) += noise_;
+  return {F * from.mean + shift, 0.5 * (next + next.transpose())};
 }
 
 void SensorPowerModel::advance(const Eigen::Matrix2d& A, const Eigen::RowVector2d& assumed_gain,
-                               double assumed_reference, double filtered, double eta_filtered) {
-  const Eigen::Vector2d B = integral_action_input();
-  const Eigen::Matrix2d F = A - B * assumed_gain;
-  const Eigen::Matrix2d error = Eigen::Vector2d(filtered, eta_filtered).asDiagonal();
-  const Eigen::Matrix2d feedback = B * assumed_gain;  // B L'
-  const Eigen::Vector2d reference(0.0, assumed_reference);
-  Eigen::Matrix2d next = F * moment_ * F.transpose() + feedback * error * feedback.transpose() +
-                         F * error * feedback.transpose() + feedback * error * F.transpose() +
-                         F * mean_ * reference.transpose() +
-                         reference * mean_.transpose() * F.transpose() +
-                         reference * reference.transpose();
-  next(0, 0) += noise_;
-  moment_ = 0.5 * (next + next.transpose());
-  mean_ = F * mean_ + reference;
+                               double assumed_reference, const Eigen::RowVector2d& true_gain,
+                               double true_reference, double filtered, double eta_filtered) {
+  switch (recursion_) {
+    case PxRecursion::compound:
+      assumed_ = step(assumed_, A, assumed_gain, assumed_reference, filtered, eta_filtered);
+      reported_ = assumed_.second(0, 0);
+      return;
+    case PxRecursion::current_step:
+      reported_ =
+          step(true_, A, assumed_gain, assumed_reference, filtered, eta_filtered).second(0, 0);
+      break;
+    case PxRecursion::oracle:
+      break;
+  }
+  true_ = step(true_, A, true_gain, true_reference, filtered, eta_filtered);
+  if (recursion_ == PxRecursion::oracle) reported_ = true_.second(0, 0);
 }
 
 LoopModel::LoopModel(const ControlSetup& setup, const SiModel& si, const SimulationOptions& options)
@@ -62,6 +87,11 @@ LoopModel::LoopModel(const ControlSetup& setup, const SiModel& si, const Simulat
       options_(options),
       traits_(scheme_traits(options)),
       randomized_scaling_(traits_.uses_scaling && options.scaling == Scaling::randomized),
+      closed_form_(!traits_.uses_modulo_code ||
+                   (!traits_.sends_innovation &&
+                    options.shortcuts.modulo_mse != ModuloMse::posterior)),
+      filters_with_posterior_(traits_.filters_with_posterior_variance &&
+                              options.shortcuts.modulo_mse == ModuloMse::posterior),
       gains_(control_gains(setup, traits_.uses_reference, options.horizon, setup.r())),
       A_(integral_action_dynamics(setup.lambda())),
       two_sided_(setup.snr()),
@@ -77,11 +107,30 @@ LoopModel::LoopModel(const ControlSetup& setup, const SiModel& si, const Simulat
   }
 }
 
+double LoopModel::noise_power(double predicted, double sensor_power) const {
+  const Shortcuts& s = shortcuts();
+  if (s.decoder_si == DecoderSi::none) return std::numeric_limits<double>::infinity();
+  const bool at_state_power = !traits_.sends_innovation && s.si_noise == SiNoise::state_power;
+  return si_.noise_power(at_state_power ? sensor_power : predicted);
+}
+
 double LoopModel::closed_form_filtered_variance(const SharedVariances& v) const {
-  const double pz = noise_power(v.predicted);
+  const double p_x = sensor_power(v), pz = noise_power(v.predicted, p_x);
+  const double lowered_1db = std::pow(10.0, -1.0 / 20);  // the authors' "1 dB" was 10^(-1/20)
   if (traits_.code == SensorCode::two_sided) return two_sided_.filtered_variance(v.predicted, pz);
-  return linear_.filtered_variance(v.predicted, pz,
-                                   traits_.sends_innovation ? v.predicted : v.power.state_power());
+  if (traits_.code == SensorCode::modulo) {
+    if (shortcuts().modulo_mse == ModuloMse::constant) {
+      // The normalized two-sided distortion at the SI of the prediction, lowered by "1 dB".
+      const double s2 = si_.si_noise_ratio(v.predicted), one_minus_rho2 = s2 / (1 + s2);
+      return lowered_1db * one_minus_rho2 / (1 + one_minus_rho2 * setup_.snr()) *
+             setup_.sigma_w2();
+    }
+    // ModuloMse::linear_minus_1db: P_{t|t-1} over the linear companion's 1 + SNR P'/P'_X.
+    const LinearCompanion& c = *v.companion;
+    return lowered_1db * v.predicted * companion_filtered_variance(c) / c.predicted;
+  }
+  if (traits_.sends_innovation) return linear_.filtered_variance(v.predicted, pz, v.predicted);
+  return shortcuts().linear_mse_factor * linear_.filtered_variance(v.predicted, pz, p_x);
 }
 
 GainRange LoopModel::gain_range(int t) const {
@@ -90,8 +139,11 @@ GainRange LoopModel::gain_range(int t) const {
 }
 
 Assumption LoopModel::worst_case(int t) const {
+  const bool known = shortcuts().reference_at_sensor == ReferenceAtSensor::known;
   return {gain_range(t).worst,
-          traits_.uses_reference ? options_.reference_range.high * options_.reference : 0.0};
+          traits_.uses_reference && !known ? options_.reference_range.high * options_.reference
+                                           : reference(),
+          gain(t), reference()};
 }
 
 Assumption LoopModel::assumption(int t, RandomStream& scaling) const {
@@ -100,11 +152,15 @@ Assumption LoopModel::assumption(int t, RandomStream& scaling) const {
     const FactorRange& gains = options_.gain_range;
     if (worst_gains_.empty()) {
       assumed.gain = scaling.uniform(gains.low, gains.high) * gain(t);
-    } else {  // a point of the segment between the two gains (vectors for Scheme 5)
+    } else {  // each component uniform between the two gains' (as the authors drew them)
       const GainRange range = gain_range(t);
-      assumed.gain = range.worst + scaling.uniform(0.0, 1.0) * (range.other - range.worst);
+      for (int k = 0; k < 2; ++k) {
+        const auto [low, high] = std::minmax(range.worst(k), range.other(k));
+        assumed.gain(k) = scaling.uniform(low, high);
+      }
     }
-    if (traits_.uses_reference_range) {
+    if (traits_.uses_reference_range &&
+        shortcuts().reference_at_sensor == ReferenceAtSensor::range) {
       const FactorRange& references = options_.reference_range;
       assumed.reference = scaling.uniform(references.low, references.high) * options_.reference;
     }
@@ -112,8 +168,22 @@ Assumption LoopModel::assumption(int t, RandomStream& scaling) const {
   return assumed;
 }
 
+double LoopModel::companion_filtered_variance(const LinearCompanion& c) const {
+  return linear_.filtered_variance(c.predicted, std::numeric_limits<double>::infinity(),
+                                   LinearCompanion::power_factor * c.power.state_power());
+}
+
 void LoopModel::advance(SharedVariances& v, double filtered, const Assumption& assumed) const {
-  v.power.advance(A_, assumed.gain, assumed.reference, filtered, v.eta_filtered);
+  if (v.companion) {
+    LinearCompanion& c = *v.companion;
+    const double companion_filtered = companion_filtered_variance(c);
+    c.power.advance(A_, assumed.gain, assumed.reference, assumed.true_gain, assumed.true_reference,
+                    companion_filtered, c.eta_filtered);
+    c.eta_filtered += companion_filtered;
+    c.predicted = setup_.lambda() * setup_.lambda() * companion_filtered + setup_.sigma_w2();
+  }
+  v.power.advance(A_, assumed.gain, assumed.reference, assumed.true_gain, assumed.true_reference,
+                  filtered, v.eta_filtered);
   v.eta_filtered += filtered;
   const double lambda = setup_.lambda();
   v.predicted = lambda * lambda * filtered + setup_.sigma_w2();

@@ -20,32 +20,66 @@ namespace modjscc::simulate {
 // estimation error ztilde uncorrelated with the estimate and of covariance diag(P_{t|t},
 // P^eta_{t|t}). For Scheme 4 (no reference, L'_eta = 0) the X row is the paper's scalar
 // recursion P_X' = sigma_W^2 + (lambda - L')^2 P_X + L'(2 lambda - L') P_{t|t}.
+//
+// Two such models run side by side: one driven by the assumed gain and reference (compound),
+// one by the true ones (oracle: then the moments are the true E[z_t z_t^T], since the estimation
+// error is uncorrelated with the estimate); current_step takes one step of the first kind from
+// the second.
 class SensorPowerModel {
  public:
-  explicit SensorPowerModel(double sigma_w2);
-  double state_power() const { return moment_(0, 0); }  // P_{X_t}
+  // z_1 = (W_0, eta_1).
+  SensorPowerModel(double sigma_w2, PxRecursion recursion, double eta_1);
+  double state_power() const { return reported_; }  // P_{X_t}
   void advance(const Eigen::Matrix2d& A, const Eigen::RowVector2d& assumed_gain,
-               double assumed_reference, double filtered, double eta_filtered);
+               double assumed_reference, const Eigen::RowVector2d& true_gain, double true_reference,
+               double filtered, double eta_filtered);
 
  private:
+  struct Moments {
+    Eigen::Vector2d mean = Eigen::Vector2d::Zero();
+    Eigen::Matrix2d second;
+  };
+  // z_{t+1}'s moments from z_t's under gain `gain` and reference `reference`.
+  Moments step(const Moments& from, const Eigen::Matrix2d& A, const Eigen::RowVector2d& gain,
+               double reference, double filtered, double eta_filtered) const;
+
   double noise_;
-  Eigen::Vector2d mean_ = Eigen::Vector2d::Zero();
-  Eigen::Matrix2d moment_;
+  PxRecursion recursion_;
+  Moments assumed_, true_;
+  double reported_;
 };
 
-// The gain and reference the sensor assumes at step t (Schemes 4-5).
+// The gain and reference the sensor assumes at step t (Schemes 4-5), next to the true ones.
 struct Assumption {
   Eigen::RowVector2d gain;
   double reference;
+  Eigen::RowVector2d true_gain;
+  double true_reference;
+};
+
+// The variances of the linear code's loop without SI at power factor 0.925, run beside the
+// modulo code's under ModuloMse::linear_minus_1db: Fig. 5's code took the modulo code's MSE
+// from the linear code's SNR P_{t|t-1}/P_X.
+struct LinearCompanion {
+  LinearCompanion(double sigma_w2, PxRecursion recursion, double eta_1)
+      : predicted(sigma_w2), power(sigma_w2, recursion, eta_1) {}
+  static constexpr double power_factor = 0.925;
+  double predicted;
+  double eta_filtered = 0;
+  SensorPowerModel power;
 };
 
 // What sensor and controller both compute at a step: P_{t|t-1}, P^eta_{t|t} and the sensor's
 // power model behind P_{X_t}.
 struct SharedVariances {
-  explicit SharedVariances(double sigma_w2) : predicted(sigma_w2), power(sigma_w2) {}
+  SharedVariances(double sigma_w2, PxRecursion recursion, double eta_1, bool with_companion)
+      : predicted(sigma_w2), power(sigma_w2, recursion, eta_1) {
+    if (with_companion) companion.emplace(sigma_w2, recursion, eta_1);
+  }
   double predicted;         // P_{t|t-1}
   double eta_filtered = 0;  // P^eta_{t|t}: eta_1 is known
   SensorPowerModel power;
+  std::optional<LinearCompanion> companion;  // ModuloMse::linear_minus_1db only
 };
 
 // One step's channel input A_t and the controller's estimate Xhat_{t|t}, with (modulo code
@@ -65,16 +99,39 @@ class LoopModel {
   const SimulationOptions& options() const { return options_; }
   const SchemeTraits& traits() const { return traits_; }
   const Eigen::RowVector2d& gain(int t) const { return gains_[t]; }  // L_{t+1}
-  double noise_power(double predicted) const { return si_.noise_power(predicted); }
   double reference() const { return traits_.uses_reference ? options_.reference : 0.0; }
+  // Scheme 5's eta_1: 0, or R under EtaStart::reference.
+  double eta_1() const {
+    return options_.shortcuts.eta_start == EtaStart::reference ? reference() : 0.0;
+  }
+  const Shortcuts& shortcuts() const { return options_.shortcuts; }
+  // The shared recursion at t = 1.
+  SharedVariances initial_variances() const {
+    return SharedVariances(setup_.sigma_w2(), options_.px_recursion, eta_1(),
+                           traits_.uses_modulo_code && !traits_.sends_innovation &&
+                               shortcuts().modulo_mse == ModuloMse::linear_minus_1db);
+  }
 
-  // P_{t|t} of the shared recursion for the codes with a closed form (two-sided, linear).
+  // The P_{X_t} the sensor normalizes by: its power model's, times the power factor.
+  double sensor_power(const SharedVariances& v) const {
+    return shortcuts().power_factor * v.power.state_power();
+  }
+  // The SI noise P_Z at P_{t|t-1} = `predicted` (or, with SiNoise::state_power, at the sensor's
+  // P_X); infinite where the decoder gets no SI.
+  double noise_power(double predicted, double sensor_power) const;
+
+  // True where the shared recursion's P_{t|t} has a closed form: the two-sided and linear
+  // codes, and the modulo code under a ModuloMse shortcut; the modulo code's SDR otherwise.
+  bool has_closed_form() const { return closed_form_; }
   double closed_form_filtered_variance(const SharedVariances& v) const;
-  // True where a run's shared recursion leaves the nominal one: the linear code sending the
+  // True where a run's shared recursion leaves the nominal one: a closed form sending the
   // state at randomized scaling, whose P_{t|t} depends on the drawn P_{X_t}.
   bool shared_recursion_depends_on_draws() const {
-    return randomized_scaling_ && traits_.code == SensorCode::linear;
+    return randomized_scaling_ && !traits_.sends_innovation && closed_form_;
   }
+  // The controller filters with its decoder's posterior variance (the modulo code sending the
+  // state, no ModuloMse shortcut), not with the shared recursion's P_{t|t}.
+  bool filters_with_posterior_variance() const { return filters_with_posterior_; }
   // The ends of the sensor's gain range at step t (0-based), worst case first.
   GainRange gain_range(int t) const;
   // What the sensor assumes at step t: the worst case, or its draws at randomized scaling.
@@ -89,6 +146,8 @@ class LoopModel {
                         double predicted, double pz, double state_power) const;
 
  private:
+  // P_{t|t} of the linear companion (no SI, its own power factor).
+  double companion_filtered_variance(const LinearCompanion& c) const;
   StepEstimate two_sided_estimate(double x, double y, double channel_noise, double prediction,
                                   double predicted, double pz) const;
 
@@ -97,6 +156,7 @@ class LoopModel {
   const SimulationOptions& options_;
   SchemeTraits traits_;
   bool randomized_scaling_;  // the sensor draws its L_t (and R_t) at each step
+  bool closed_form_, filters_with_posterior_;
   std::vector<Eigen::RowVector2d> gains_;
   // With control_weight_range: the gains of r' = high (the worst case) and of r' = low.
   std::vector<Eigen::RowVector2d> worst_gains_, other_gains_;

@@ -20,10 +20,15 @@ class LoopRun {
         plant_(model.options().seed, run, Stream::plant_noise),
         side_(model.options().seed, run, Stream::side_information),
         channel_(model.options().seed, run, Stream::channel),
-        scaling_(model.options().seed, run, Stream::scaling),
+        // Shared draws: every run reads run 0's scaling stream.
+        scaling_(model.options().seed, model.shortcuts().draw == Draw::shared ? 0 : run,
+                 Stream::scaling),
         x_(sigma_w_ * plant_.normal()),  // X_1 = W_0
-        shared_(model.setup().sigma_w2()),
-        predicted_(model.setup().sigma_w2()) {}
+        shared_(model.initial_variances()),
+        predicted_(model.setup().sigma_w2()) {
+    if (model.shortcuts().first_state == FirstState::zero) x_ = 0;  // W_0 drawn all the same
+    eta_estimate_ = model.eta_1();
+  }
 
   // Step t + 1 (t from 0): returns its stage cost and adds A_t^2 to the run's power.
   double step(int t);
@@ -51,7 +56,8 @@ class LoopRun {
 
 double LoopRun::stage_cost(double state, double control) const {
   const ControlSetup& setup = model_.setup();
-  if (model_.traits().uses_reference) {
+  if (model_.traits().uses_reference &&
+      model_.shortcuts().tracking_cost == TrackingCost::tracking_error) {
     const double error = state - model_.reference();
     return setup.q() * error * error;
   }
@@ -59,12 +65,22 @@ double LoopRun::stage_cost(double state, double control) const {
 }
 
 StepEstimate LoopRun::observe_and_decode(int t) {
-  const double pz = model_.noise_power(predicted_);
-  const double y = x_ + std::sqrt(pz) * side_.normal();
+  const double p_x = model_.sensor_power(shared_);
+  double pz = model_.noise_power(predicted_, p_x);
+  if (model_.shortcuts().decoder_si == DecoderSi::synthetic) {
+    // r X_t/sqrt(P_X) + sqrt(1 - r^2) N(0, 1), r^2 = 1 - P/P_X, is X_t plus this noise.
+    if (!(p_x > predicted_))
+      throw outside_supported_range(
+          "run " + std::to_string(run_) + " at t = " + std::to_string(t + 1) +
+          ": the synthetic SI needs P_X > P_{t|t-1}, but P_X = " + format_number(p_x) +
+          " and P_{t|t-1} = " + format_number(predicted_));
+    pz = p_x * predicted_ / (p_x - predicted_);
+  }
+  const double noise = side_.normal();
+  const double y = std::isinf(pz) ? 0.0 : x_ + std::sqrt(pz) * noise;
   const double channel_noise = channel_noise_sd_ * channel_.normal();
   try {
-    return model_.estimate(x_, y, channel_noise, prediction_, predicted_, pz,
-                           shared_.power.state_power());
+    return model_.estimate(x_, y, channel_noise, prediction_, predicted_, pz, p_x);
   } catch (const outside_supported_range& error) {
     // A controller that has lost track (its error many prediction deviations wide) meets
     // observations its prior calls impossible; say where, not only what.
@@ -83,7 +99,7 @@ double LoopRun::step(int t) {
                                      ? model_.closed_form_filtered_variance(shared_)
                                      : schedule_.filtered()[t];
   const double filtered =
-      model_.traits().filters_with_posterior_variance ? decoded.variance : shared_filtered;
+      model_.filters_with_posterior_variance() ? decoded.variance : shared_filtered;
   const double control = -model_.gain(t).dot(Eigen::Vector2d(decoded.mean, eta_estimate_));
   const double cost = stage_cost(x_, control);
   // Plant, controller and the shared recursion move to t + 1.

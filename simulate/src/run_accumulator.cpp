@@ -1,5 +1,6 @@
 #include "run_accumulator.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "modjscc/core/invalid_parameter.hpp"
@@ -39,6 +40,7 @@ void RunAccumulator::add(const double* costs, double power) {
     state_.squares[t] += delta * (costs[t] - state_.mean[t]);
   }
   state_.power_total += power;
+  state_.power_squares += power * power;
   ++state_.runs_done;
 }
 
@@ -48,6 +50,8 @@ void RunAccumulator::fill(SimulationResult& result) const {
   for (int t = 0; t < horizon_; ++t)
     result.cost_stderr[t] = std::sqrt(state_.squares[t] / (runs_ - 1.0) / runs_);
   result.channel_power = state_.power_total / runs_;
+  const double spread = state_.power_squares - state_.power_total * result.channel_power;
+  result.channel_power_stderr = std::sqrt(std::max(spread, 0.0) / (runs_ - 1.0) / runs_);
 }
 
 }  // namespace modjscc::simulate

@@ -47,11 +47,10 @@ SdrSchedule::SdrSchedule(const LoopModel& model) {
   predicted_.resize(static_cast<std::size_t>(horizon));
   filtered_.resize(static_cast<std::size_t>(horizon));
   ModuloSdr modulo_sdr(model);
-  SharedVariances v(model.setup().sigma_w2());
+  SharedVariances v = model.initial_variances();
   for (int t = 0; t < horizon; ++t) {
-    const double filtered = model.traits().uses_modulo_code
-                                ? v.predicted / modulo_sdr(v.predicted)
-                                : model.closed_form_filtered_variance(v);
+    const double filtered = model.has_closed_form() ? model.closed_form_filtered_variance(v)
+                                                    : v.predicted / modulo_sdr(v.predicted);
     predicted_[t] = v.predicted;
     filtered_[t] = filtered;
     model.advance(v, filtered, model.worst_case(t));

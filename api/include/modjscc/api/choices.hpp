@@ -17,6 +17,13 @@ namespace modjscc::api {
 /// The output format of `table`: CSV with a provenance line, or one JSON object per line.
 enum class TableFormat { csv, jsonl };
 
+/// Which curves of `reproduce fig4|fig5` to draw (Fig. 3 has one set).
+enum class FigureMode {
+  published,  ///< the authors' code (SPEC §4): their gain range, draws, shortcuts, T and runs
+  stated,     ///< the schemes as the paper states them, at the caption's and the authors' range
+  both,
+};
+
 /// One word of an enum.
 template <class E>
 struct Choice {
@@ -64,6 +71,66 @@ struct Choices<simulate::DecoderPrior> {
   static constexpr std::array<Choice<simulate::DecoderPrior>, 2> list{
       {{simulate::DecoderPrior::prediction, "prediction"},
        {simulate::DecoderPrior::state_power, "authors"}}};
+};
+template <>
+struct Choices<simulate::PxRecursion> {
+  static constexpr std::array<Choice<simulate::PxRecursion>, 3> list{
+      {{simulate::PxRecursion::compound, "compound"},
+       {simulate::PxRecursion::current_step, "current-step"},
+       {simulate::PxRecursion::oracle, "oracle"}}};
+};
+template <>
+struct Choices<simulate::FirstState> {
+  static constexpr std::array<Choice<simulate::FirstState>, 2> list{
+      {{simulate::FirstState::plant_noise, "plant-noise"}, {simulate::FirstState::zero, "zero"}}};
+};
+template <>
+struct Choices<simulate::SiNoise> {
+  static constexpr std::array<Choice<simulate::SiNoise>, 2> list{
+      {{simulate::SiNoise::prediction, "prediction"},
+       {simulate::SiNoise::state_power, "state-power"}}};
+};
+template <>
+struct Choices<simulate::ModuloMse> {
+  static constexpr std::array<Choice<simulate::ModuloMse>, 3> list{
+      {{simulate::ModuloMse::posterior, "posterior"},
+       {simulate::ModuloMse::constant, "constant"},
+       {simulate::ModuloMse::linear_minus_1db, "linear-minus-1db"}}};
+};
+template <>
+struct Choices<simulate::DecoderSi> {
+  static constexpr std::array<Choice<simulate::DecoderSi>, 3> list{
+      {{simulate::DecoderSi::real, "real"},
+       {simulate::DecoderSi::none, "none"},
+       {simulate::DecoderSi::synthetic, "synthetic"}}};
+};
+template <>
+struct Choices<simulate::ReferenceAtSensor> {
+  static constexpr std::array<Choice<simulate::ReferenceAtSensor>, 2> list{
+      {{simulate::ReferenceAtSensor::range, "range"},
+       {simulate::ReferenceAtSensor::known, "known"}}};
+};
+template <>
+struct Choices<simulate::TrackingCost> {
+  static constexpr std::array<Choice<simulate::TrackingCost>, 2> list{
+      {{simulate::TrackingCost::tracking_error, "tracking-error"},
+       {simulate::TrackingCost::state_and_control, "state-and-control"}}};
+};
+template <>
+struct Choices<simulate::EtaStart> {
+  static constexpr std::array<Choice<simulate::EtaStart>, 2> list{
+      {{simulate::EtaStart::zero, "zero"}, {simulate::EtaStart::reference, "reference"}}};
+};
+template <>
+struct Choices<simulate::Draw> {
+  static constexpr std::array<Choice<simulate::Draw>, 2> list{
+      {{simulate::Draw::per_run, "per-run"}, {simulate::Draw::shared, "shared"}}};
+};
+template <>
+struct Choices<FigureMode> {
+  static constexpr std::array<Choice<FigureMode>, 3> list{{{FigureMode::published, "published"},
+                                                           {FigureMode::stated, "stated"},
+                                                           {FigureMode::both, "both"}}};
 };
 template <>
 struct Choices<optimize::CoefficientSchedule> {

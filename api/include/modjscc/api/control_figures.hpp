@@ -7,9 +7,11 @@
 
 #include <cstddef>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "modjscc/api/choices.hpp"
 #include "modjscc/api/simulate_job.hpp"
 
 namespace modjscc::api {
@@ -24,10 +26,13 @@ struct ControlFigureInfo {
 /// The three figures, in order.
 std::vector<ControlFigureInfo> control_figures();
 
+
 struct ControlFigureRequest {
   ControlFigure figure = ControlFigure::fig3;
-  long runs = 1024;    ///< in [2, 2^24]
-  long horizon = 200;  ///< in [1, 100000]
+  /// Runs and horizon of every curve; when not given, the published curves take the authors'
+  /// (Fig. 4: 1024 runs, T = 256; Fig. 5: 64, 1024) and the others 1024 and 200.
+  std::optional<long> runs, horizon;
+  FigureMode as = FigureMode::both;  ///< Figs. 4-5
 
   void validate() const;
 };
@@ -35,24 +40,27 @@ struct ControlFigureRequest {
 /// One simulated curve.
 struct FigureCurve {
   std::string column, title;
-  bool dashed;  ///< an authors' shortcut, drawn dashed
+  std::string as;       ///< "published" or "stated"
+  bool dashed;          ///< worst-case scaling or an authors' shortcut: drawn dashed
   SimulateReport report;
+  /// The published figure's level (dB) at t = 100 and t = 128, read from the authors' EPS.
+  std::vector<double> published_db;
 };
 
-/// The figure for one SI model.
+/// The figure for one set of curves.
 struct FigurePanel {
-  std::string stem;   ///< file name stem: "fig4" or "fig4_sensor_noise"
-  std::string title;  ///< caption and SI model
+  std::string stem;   ///< file name stem: "fig4_published", "fig4_stated_caption_range", ...
+  std::string title;  ///< what the panel shows, with its setting
   SiModel si;
   std::vector<FigureCurve> curves;
   /// What the curves show against each other and the published levels, then the curves not
   /// drawn (their loop diverged) and why.
   std::vector<std::string> findings;
+  std::string verdict;  ///< one short line for the picture
 };
 
 struct ControlFigureReport {
   ControlFigureInfo info;
-  long runs, horizon;
   std::vector<FigurePanel> panels;
 };
 
@@ -64,9 +72,17 @@ using FigureProgress = std::function<void(std::size_t, std::size_t, std::size_t)
 ControlFigureReport run_control_figure(const ControlFigureRequest& request,
                                        const FigureProgress& progress = {});
 
+/// {"figure": "fig4", "curves": [...]}: each curve's label, as, panel, encoder (linear, modulo
+/// or two-sided), scaling (worst, random or null), gain_range ([lo, hi] of L'_1's state
+/// component, or null), channel_power, channel_power_stderr, over_power, runs, horizon,
+/// cost_db and cost_stderr_db (t = 1..T), and published_db where the published figure has it.
+Json to_json(const ControlFigureReport& report);
+
 /// "A +- s (a dB)" for a curve's last point.
 std::string level_text(const simulate::SimulationResult& result);
-/// "E[A^2] = p" for a curve.
+/// "E[A^2] = p +- s" for a curve, with " OVER THE POWER CONSTRAINT" when over_power().
 std::string power_text(const simulate::SimulationResult& result);
+/// True when the channel power exceeds 1 by more than two standard errors.
+bool over_power(const simulate::SimulationResult& result);
 
 }  // namespace modjscc::api

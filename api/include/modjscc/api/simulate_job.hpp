@@ -10,6 +10,7 @@
 
 #include "modjscc/api/report.hpp"
 #include "modjscc/api/setting_request.hpp"
+#include "modjscc/api/shortcut_switches.hpp"
 #include "modjscc/simulate/closed_loop.hpp"
 
 namespace modjscc::api {
@@ -27,6 +28,9 @@ struct SimulateRequest {
   std::optional<simulate::FactorRange> r_range;         ///< Scheme 5 (1/3, 3)
   std::optional<simulate::MseUpdate> mse_update;        ///< Scheme 3 (sdr)
   std::optional<simulate::DecoderPrior> decoder_prior;  ///< Schemes 4-5 (prediction)
+  std::optional<simulate::PxRecursion> px_recursion;    ///< Schemes 4-5 (compound)
+  /// The authors' shortcuts by name (shortcut_switches()), values as typed
+  ShortcutValues shortcuts;
   long runs = 1024;                                     ///< in [2, 2^24]
   long horizon = 100;                                   ///< in [1, 100000]
   std::uint64_t seed = 1;

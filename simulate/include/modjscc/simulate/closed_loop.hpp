@@ -41,10 +41,82 @@ enum class MseUpdate {
   sdr,               ///< P_{t|t-1} / SDR of the modulo code (the scheme as the paper states it)
   linear_minus_1db,  ///< the linear scheme's P_{t|t} lowered by 1 dB (the authors' code)
 };
+/// Which P_{X_t} the sensor of Schemes 4-5 scales by (its power recursion, SPEC §3, run with
+/// the gain L' and reference R' it assumes).
+enum class PxRecursion {
+  compound,      ///< the paper's equation read literally: P_X from the sensor's own previous P_X
+  current_step,  ///< the assumed L', R' for this step only, from the true past E[X_{t-1}^2]
+  oracle,        ///< the true E[X_t^2] (the true gains and reference): a benchmark, no sensor
+};
 /// The prior of the Scheme 4-5 decoder.
 enum class DecoderPrior {
   prediction,   ///< N(Xhat_{t|t-1}, P_{t|t-1}) (the scheme as the paper states it)
   state_power,  ///< N(0, P_{X_t}), ignoring the controller's prediction (the authors' code)
+};
+
+/// The shortcuts the authors' code for Figs. 4-5 took (SPEC §4), each a switch of its own so
+/// that a curve can be drawn as published, one shortcut at a time, or as the paper states the
+/// scheme (every default). Which schemes read which switch: scheme_traits().
+enum class FirstState {
+  plant_noise,  ///< X_1 = W_0 (the paper's X_0 = 0)
+  zero,         ///< X_1 = 0 (Fig. 4's code: its running cost starts with a nearly free step)
+};
+enum class SiNoise {
+  prediction,   ///< model (b)'s SI noise s2 P_{t|t-1} (the scheme as stated)
+  state_power,  ///< s2 P_{X_t} (Figs. 4-5's code scaled the SI with the sensor's power)
+};
+/// The P_{t|t} of the modulo code sending the state (Schemes 4-5), for the sensor's power
+/// recursion and the controller's next prediction.
+enum class ModuloMse {
+  posterior,  ///< the decoder's exact posterior variance (the scheme as stated)
+  constant,   ///< 10^(-1/20) (1 - rho^2)/(1 + (1 - rho^2) SNR) sigma_W^2 (Fig. 4's code)
+  linear_minus_1db,  ///< the linear code's MSE without SI, 1/(1/P_{t|t-1} + SNR/P_X), times
+                     ///< 10^(-1/20) (Fig. 5's code)
+};
+/// What the controller's decoder gets as SI.
+enum class DecoderSi {
+  real,       ///< Y_t = X_t + Z_t
+  none,       ///< no SI (Fig. 5's code for the linear code and the two-sided benchmark)
+  synthetic,  ///< modulo code: X_t plus independent noise P_X P/(P_X - P), P = P_{t|t-1}, i.e.
+              ///< r X_t/sqrt(P_X) + sqrt(1 - r^2) N(0, 1) with r = sqrt(1 - P/P_X) (Fig. 5's code)
+};
+/// The reference R' in the sensor's power model of Scheme 5.
+enum class ReferenceAtSensor {
+  range,  ///< from reference_range, like the gain (the scheme as stated)
+  known,  ///< the true R_t (Fig. 5's code)
+};
+/// The stage cost Scheme 5 reports.
+enum class TrackingCost {
+  tracking_error,     ///< q (X_t - R_t)^2, the state part the paper says Fig. 5 plots
+  state_and_control,  ///< q X_t^2 + r U_t^2 (what Fig. 5's code plotted)
+};
+/// Scheme 5's integral state at t = 1 (known to sensor and controller).
+enum class EtaStart {
+  zero,       ///< eta_1 = 0
+  reference,  ///< eta_1 = R (Fig. 5's code)
+};
+/// Who shares the randomized scaling's draws.
+enum class Draw {
+  per_run,  ///< each run draws its own L'_t (sensor and controller of that run share them)
+  shared,   ///< one draw per step for all runs (the authors' code)
+};
+struct Shortcuts {
+  FirstState first_state = FirstState::plant_noise;
+  SiNoise si_noise = SiNoise::prediction;  ///< state-sending schemes
+  /// The linear code's P_{t|t} (state-sending) times this, in the filter and the power
+  /// recursion (Fig. 4's code: 10^(-2.85/20)); in (0, 100].
+  double linear_mse_factor = 1;
+  ModuloMse modulo_mse = ModuloMse::posterior;  ///< state-sending modulo code
+  /// The sensor sends X_t / sqrt(power_factor P_X) and the decoder takes that normalization
+  /// (Fig. 5's code: 0.925 linear, 1.65 modulo); in (0, 100].
+  double power_factor = 1;
+  ReferenceAtSensor reference_at_sensor = ReferenceAtSensor::range;  ///< Scheme 5, state-sending
+  DecoderSi decoder_si = DecoderSi::real;
+  TrackingCost tracking_cost = TrackingCost::tracking_error;  ///< Scheme 5
+  EtaStart eta_start = EtaStart::zero;                        ///< Scheme 5
+  Draw draw = Draw::per_run;                                  ///< randomized scaling
+  /// True when any switch differs from the scheme as stated.
+  bool any() const;
 };
 
 /// "two-sided", "linear", "modulo", "uncertain" or "tracking".
@@ -56,6 +128,7 @@ struct SimulationCheckpoint {
   long runs_done = 0;                 ///< runs 0 .. runs_done - 1 are summed in
   std::vector<double> mean, squares;  ///< Welford's running mean and squared deviations per t
   double power_total = 0;             ///< sum over those runs of their mean channel power
+  double power_squares = 0;           ///< and of its square
 };
 
 /// What to simulate beyond the plant, cost and SI model. Every scheme reads scheme, runs,
@@ -76,6 +149,8 @@ struct SimulationOptions {
   FactorRange reference_range{1.0 / 3, 3.0};  ///< R_t in [low R_t, high R_t] (uses_reference_range)
   MseUpdate mse_update = MseUpdate::sdr;      ///< Scheme 3 (SchemeTraits::uses_mse_update)
   DecoderPrior decoder_prior = DecoderPrior::prediction;  ///< SchemeTraits::uses_decoder_prior
+  PxRecursion px_recursion = PxRecursion::compound;       ///< SchemeTraits::uses_scaling
+  Shortcuts shortcuts;  ///< the authors' shortcuts, all off by default
   int runs = 1024;                                        ///< R in [2, 2^24]
   int horizon = 100;                                      ///< T in [1, 100000]
   std::uint64_t seed = 1;
@@ -143,6 +218,7 @@ struct SimulationResult {
   std::vector<double> cost_stderr;     ///< its standard error (sample deviation / sqrt(R))
   std::vector<double> predicted_cost;  ///< the deterministic Jbar_t; empty where there is none
   double channel_power = 0;            ///< mean E[A_t^2] over runs and steps
+  double channel_power_stderr = 0;     ///< its standard error over the runs
   std::string prediction;              ///< what predicted_cost is, or why there is none
 };
 
