@@ -30,6 +30,7 @@ modjscc_add_test(test_codecs fast SOURCES test_codecs.cpp)
 modjscc_add_test(test_text_input fast SOURCES test_text_input.cpp)
 modjscc_add_test(test_sensor_gain_range fast SOURCES test_sensor_gain_range.cpp)
 modjscc_add_test(test_sensor_power_recursion fast SOURCES test_sensor_power_recursion.cpp)
+modjscc_add_test(test_authors_shortcuts fast SOURCES test_authors_shortcuts.cpp)
 # One source, two executables: the fast build runs a subset (a handful of reference points,
 # settings or setups), the slow one (MODJSCC_SLOW_TESTS) the full validation.
 function(modjscc_add_test_pair name)

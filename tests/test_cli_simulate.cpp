@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -63,6 +64,50 @@ TEST(CliSimulate, ControlWeightRangeSetsTheSensorsGainsAndSaysSo) {
                      "--control-weight-range = '3,1'");
 }
 
+TEST(CliSimulate, TheAuthorsShortcutsAreFlagsCheckedInTheRequestLayer) {
+  const CliRun help = run_cli("simulate --help");
+  for (const char* flag : {"--first-state", "--si-noise", "--linear-mse-factor", "--modulo-mse",
+                           "--power-factor", "--reference-at-sensor", "--decoder-si",
+                           "--tracking-cost", "--eta-start", "--draw", "--px-recursion"})
+    EXPECT_NE(help.out.find(flag), std::string::npos) << flag;
+  const CliRun r = run_cli(
+      "simulate --scheme uncertain --encoder linear --si-noise state-power --draw shared "
+      "--power-factor 0.925 --runs 16 --horizon 5");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("the authors' shortcuts: si_noise state-power, power_factor 0.925, draw "
+                       "shared"),
+            std::string::npos)
+      << r.out;
+  expect_usage_error("simulate --scheme linear --si-noise state-power",
+                     "--si-noise is not read by --scheme linear");
+  expect_usage_error("simulate --scheme uncertain --encoder linear --modulo-mse constant",
+                     "--modulo-mse is not read by --scheme uncertain with --encoder linear");
+  expect_usage_error("simulate --scheme uncertain --power-factor 0", "--power-factor = 0");
+  expect_usage_error("simulate --scheme uncertain --draw sometimes", "--draw = 'sometimes'");
+  expect_usage_error("simulate --scheme linear --decoder-si synthetic",
+                     "--decoder-si synthetic is the modulo decoder's");
+}
+
+TEST(CliSimulate, ReproduceFig4JsonGivesEveryCurve) {
+  const std::string folder = ::testing::TempDir() + "/modjscc_reproduce_json";
+  const CliRun r =
+      run_cli("reproduce fig4 --as both --runs 16 --horizon 9 --json --quiet --out " + folder);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.out.rfind("{\"figure\":\"fig4\",\"curves\":[", 0), 0u) << r.out.substr(0, 200);
+  for (const char* key :
+       {"\"label\":", "\"as\":\"published\"", "\"as\":\"stated\"", "\"encoder\":\"two-sided\"",
+        "\"encoder\":\"modulo\"", "\"scaling\":\"worst\"", "\"scaling\":null", "\"gain_range\":[",
+        "\"channel_power\":", "\"cost_db\":[", "\"cost_stderr_db\":["})
+    EXPECT_NE(r.out.find(key), std::string::npos) << key;
+  // Every curve reports the horizon it ran, in the JSON and in the CSV's curve lines.
+  EXPECT_EQ(r.out.find("\"horizon\":256"), std::string::npos);
+  std::ifstream csv(folder + "/fig4_published.csv");
+  const std::string text((std::istreambuf_iterator<char>(csv)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("horizon 9, seed 1"), std::string::npos) << text.substr(0, 600);
+  EXPECT_EQ(text.find("horizon 100"), std::string::npos);
+  expect_usage_error("reproduce fig3 --as published", "--as");
+}
+
 TEST(CliSimulate, CsvHasProvenanceHeaderAndOneRowPerStep) {
   const CliRun r = run_cli("simulate --scheme linear --runs 64 --horizon 20 --quiet");
   ASSERT_EQ(r.status, 0) << r.err;
@@ -81,7 +126,7 @@ TEST(CliSimulate, JsonHasTheDocumentedKeysAndMatchesThePrediction) {
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(json_keys(r.out),
             "scheme,runs,horizon,cost_mean,cost_stderr,predicted_cost,prediction,channel_power,"
-            "seed,");
+            "channel_power_stderr,seed,");
   const double mean = json_number(r.out, "cost_mean"), stderr_ = json_number(r.out, "cost_stderr");
   EXPECT_LT(std::abs(mean - json_number(r.out, "predicted_cost")), 4 * stderr_) << r.out;
   const CliRun tracking = run_cli("simulate --scheme tracking --runs 64 --horizon 20 --json");
@@ -191,19 +236,23 @@ TEST(CliReproduce, Fig3ShowsModuloBetweenTheBenchmarkAndLinearAtThePublishedLeve
   }
 }
 
-TEST(CliReproduce, Fig4AndFig5WriteTheirCurvesAndSayWhereTheyDiffer) {
+TEST(CliReproduce, Fig4AndFig5WriteEveryPanelAndTheirVerdicts) {
   const std::string folder = testing::TempDir() + "modjscc_fig45";
   for (const std::string figure : {"fig4", "fig5"}) {
     const CliRun r =
         run_cli("reproduce " + figure + " --quiet --runs 64 --horizon 40 --out " + folder);
     ASSERT_EQ(r.status, 0) << r.err;
-    const std::string csv = read_file(folder + "/" + figure + ".csv");
-    EXPECT_NE(csv.find("# note: the authors' decoder ignored the controller's prediction"),
-              std::string::npos)
-        << csv;
-    EXPECT_NE(csv.find("\nt,two_sided_mean,two_sided_stderr,"), std::string::npos) << csv;
-    EXPECT_EQ(row_starting(csv, "40,").size(), row_starting(csv, "1,").size());
-    EXPECT_FALSE(read_file(folder + "/" + figure + "_sensor_noise.png").empty());
+    EXPECT_NE(r.out.find("verdict: as published"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("verdict: as stated: modulo - linear"), std::string::npos) << r.out;
+    for (const std::string panel :
+         {"_published", "_stated_authors_range", "_stated_authors_range_sensor_noise",
+          "_stated_caption_range", "_stated_caption_range_sensor_noise"}) {
+      const std::string csv = read_file(folder + "/" + figure + panel + ".csv");
+      EXPECT_NE(csv.find("\nt,two_sided_mean,two_sided_stderr,"), std::string::npos) << csv;
+      EXPECT_NE(csv.find("# verdict: "), std::string::npos) << panel;
+      EXPECT_EQ(row_starting(csv, "40,").size(), row_starting(csv, "1,").size());
+      EXPECT_FALSE(read_file(folder + "/" + figure + panel + ".png").empty());
+    }
   }
 }
 

@@ -122,14 +122,15 @@ void draw(const GnuplotPicture& picture, const api::FigurePanel& panel) {
       wrapped(panel.title) + (panel.verdict.empty() ? "" : "\n" + wrapped(panel.verdict));
   script << picture.preamble() << "set title " << gnuplot_quoted(title) << " noenhanced\n"
          << "set xlabel 't'\nset ylabel 'average cost J̄_t (dB)' noenhanced\nset grid\n"
-         << "set key below noenhanced\nset style fill transparent solid 0.18 noborder\n";
+         << "set key below noenhanced\nset style fill transparent solid 0.18 noborder\n"
+         << "set autoscale xfix\n";
   for (std::size_t i = 0; i < panel.curves.size(); ++i) {
     script << "$c" << i << " << EOD\n";
     const auto& r = panel.curves[i].report.result;
     for (std::size_t t = 0; t < r.cost_mean.size(); ++t) {
       const double mean = r.cost_mean[t], se = r.cost_stderr[t];
-      script << t + 1 << ' ' << to_db(mean) << ' ' << to_db(std::max(mean - se, mean * 1e-3))
-             << ' ' << to_db(mean + se) << '\n';
+      script << t + 1 << ' ' << to_db(mean) << ' ' << to_db(std::max(mean - se, mean * 1e-3)) << ' '
+             << to_db(mean + se) << '\n';
     }
     script << "EOD\n";
   }
@@ -149,8 +150,8 @@ void draw(const GnuplotPicture& picture, const api::FigurePanel& panel) {
 
 void print_summary(const api::FigurePanel& panel, const std::string& stem) {
   const auto [runs, horizon] = runs_and_horizon(panel);
-  std::cout << panel.stem << " (" << panel.si.describe() << "), Jbar_T at T = " << horizon
-            << ", " << runs << " runs:\n";
+  std::cout << panel.stem << " (" << panel.si.describe() << "), Jbar_T at T = " << horizon << ", "
+            << runs << " runs:\n";
   for (const api::FigureCurve& curve : panel.curves)
     std::cout << "  " << curve.column
               << std::string(26 - std::min<std::size_t>(25, curve.column.size()), ' ')
@@ -194,10 +195,16 @@ void add_control_figure_commands(CLI::App& reproduce) {
     auto flags = std::make_shared<FigureFlags>();
     flags->request.figure = figure.figure;
     CLI::App* command = reproduce.add_subcommand(
-        figure.name, figure.caption +
-                         ". Closed-loop Monte Carlo with SI model (b), rho_c = 0.9 (as the "
-                         "authors computed it) and with model (a) at the caption's sigma_Z^2, "
-                         "plus the project's optimized coefficients; CSV and PNG");
+        figure.name,
+        figure.caption +
+            (figure.figure == api::ControlFigure::fig3
+                 ? ". Closed-loop Monte Carlo with SI model (b), rho_c = 0.9 (as the authors "
+                   "computed it) and with model (a) at the caption's sigma_Z^2, plus the "
+                   "project's optimized coefficients; CSV and PNG"
+                 : ". Closed-loop Monte Carlo: the curves as published (the authors' code: "
+                   "their gain range, shortcuts, draws, horizon and runs, compared with the "
+                   "published figure) and the schemes as stated (at the authors' and the "
+                   "caption's gain range, SI models (b) and (a)); a CSV and a PNG per panel"));
     add_text(*command, "out", flags->out, "folder for the CSV and PNG files");
     const bool uncertain = figure.figure != api::ControlFigure::fig3;
     add_integer(*command, "runs", flags->request.runs, 2, 1L << 24,
@@ -213,7 +220,7 @@ void add_control_figure_commands(CLI::App& reproduce) {
     if (uncertain)
       add_choice<api::FigureMode>(
           *command, "as", flags->request.as,
-          "published (the authors' code, SPEC §4: their gain range, shared draws, shortcuts, "
+          "published (the authors' code for the figure: their gain range, shared draws, shortcuts, "
           "horizon and runs; compared with the published figure at t = 100, 128), stated (the "
           "schemes as the paper states them, at the authors' and the caption's gain range, SI "
           "models (b) and (a)) or both")

@@ -85,8 +85,9 @@ void add_shortcut_flags(CLI::App& command, api::ShortcutValues& values) {
     for (const std::string& word : s.words) words += (words.empty() ? "" : "|") + word;
     command
         .add_option_function<std::string>(
-            flag_of(s.name), [&values, name = s.name](const std::string& text) { values[name] = text; },
-            "the authors' shortcut (SPEC §4): " + s.help)
+            flag_of(s.name),
+            [&values, name = s.name](const std::string& text) { values[name] = text; },
+            "the authors' shortcut (their Figs. 4-5 code): " + s.help)
         ->type_name(words.empty() ? "FACTOR" : words)
         ->default_str(s.stated)
         ->group("The authors' shortcuts (Figs. 4-5; defaults: the schemes as stated)");

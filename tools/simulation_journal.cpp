@@ -59,9 +59,8 @@ std::optional<simulate::SimulationCheckpoint> SimulationJournal::load(int horizo
 }
 
 void SimulationJournal::save(const simulate::SimulationCheckpoint& state) const {
-  std::string text =
-      signature_ + "\n" + std::to_string(state.runs_done) + " " + hex(state.power_total) + " " +
-      hex(state.power_squares) + "\n";
+  std::string text = signature_ + "\n" + std::to_string(state.runs_done) + " " +
+                     hex(state.power_total) + " " + hex(state.power_squares) + "\n";
   for (std::size_t t = 0; t < state.mean.size(); ++t)
     text += hex(state.mean[t]) + " " + hex(state.squares[t]) + "\n";
   write_output(path_, text + "checksum " + checksum(text) + "\n");

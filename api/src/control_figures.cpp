@@ -101,7 +101,9 @@ SimulationOptions state_sender(Scheme which, SensorCode code, Scaling scaling,
   return o;
 }
 
-const char* scaling_word(Scaling s) { return s == Scaling::worst_case ? "worst" : "random"; }
+const char* scaling_word(Scaling s) {
+  return s == Scaling::worst_case ? "worst" : "random";
+}
 const char* scaling_words(Scaling s) {
   return s == Scaling::worst_case ? "worst-case scaling" : "randomized scaling";
 }
@@ -110,11 +112,11 @@ std::vector<Curve> stated_curves(Curve benchmark, Scheme which, const GainRangeC
   std::vector<Curve> curves{std::move(benchmark)};
   for (Scaling scaling : {Scaling::worst_case, Scaling::randomized})
     for (SensorCode code : {SensorCode::linear, SensorCode::modulo})
-      curves.push_back({std::string(code == SensorCode::linear ? "linear_" : "modulo_") +
-                            scaling_word(scaling),
-                        std::string(code == SensorCode::linear ? "linear" : "modulo") + ", " +
-                            scaling_words(scaling),
-                        state_sender(which, code, scaling, range), scaling == Scaling::worst_case});
+      curves.push_back(
+          {std::string(code == SensorCode::linear ? "linear_" : "modulo_") + scaling_word(scaling),
+           std::string(code == SensorCode::linear ? "linear" : "modulo") + ", " +
+               scaling_words(scaling),
+           state_sender(which, code, scaling, range), scaling == Scaling::worst_case});
   return curves;
 }
 
@@ -135,8 +137,8 @@ std::vector<Curve> fig4_published() {
   const GainRangeChoice range{"", "", true, {5.0 / 3, 15.0}};  // r' in [q/3, 3q]
   SimulationOptions benchmark = scheme(Scheme::two_sided);
   benchmark.shortcuts.first_state = simulate::FirstState::zero;
-  std::vector<Curve> curves{{"two_sided", "two-sided SI (as published)", benchmark, false,
-                             fig4_two_sided}};
+  std::vector<Curve> curves{
+      {"two_sided", "two-sided SI (as published)", benchmark, false, fig4_two_sided}};
   for (Scaling scaling : {Scaling::worst_case, Scaling::randomized}) {
     const bool worst = scaling == Scaling::worst_case;
     for (SensorCode code : {SensorCode::linear, SensorCode::modulo}) {
@@ -153,13 +155,12 @@ std::vector<Curve> fig4_published() {
         o.decoder_prior = DecoderPrior::state_power;
         s.modulo_mse = simulate::ModuloMse::constant;
       }
-      curves.push_back(
-          {std::string(linear ? "linear_" : "modulo_") + scaling_word(scaling),
-           std::string(linear ? "linear" : "modulo") + ", " + scaling_words(scaling) +
-               " (as published)",
-           o, worst,
-           linear ? (worst ? fig4_linear_worst : fig4_linear_random)
-                  : (worst ? fig4_modulo_worst : fig4_modulo_random)});
+      curves.push_back({std::string(linear ? "linear_" : "modulo_") + scaling_word(scaling),
+                        std::string(linear ? "linear" : "modulo") + ", " + scaling_words(scaling) +
+                            " (as published)",
+                        o, worst,
+                        linear ? (worst ? fig4_linear_worst : fig4_linear_random)
+                               : (worst ? fig4_modulo_worst : fig4_modulo_random)});
     }
   }
   return curves;
@@ -172,8 +173,8 @@ std::vector<Curve> fig5_published() {
   benchmark.shortcuts.decoder_si = simulate::DecoderSi::none;
   benchmark.shortcuts.tracking_cost = simulate::TrackingCost::state_and_control;
   benchmark.shortcuts.eta_start = simulate::EtaStart::reference;
-  std::vector<Curve> curves{{"two_sided", "two-sided benchmark, no SI (as published)", benchmark,
-                             false, fig5_two_sided}};
+  std::vector<Curve> curves{
+      {"two_sided", "two-sided benchmark, no SI (as published)", benchmark, false, fig5_two_sided}};
   for (SensorCode code : {SensorCode::linear, SensorCode::modulo}) {
     SimulationOptions o = state_sender(Scheme::tracking, code, Scaling::randomized, range);
     simulate::Shortcuts& s = o.shortcuts;
@@ -192,10 +193,10 @@ std::vector<Curve> fig5_published() {
       s.decoder_si = simulate::DecoderSi::synthetic;
       s.modulo_mse = simulate::ModuloMse::linear_minus_1db;
     }
-    curves.push_back({std::string(linear ? "linear" : "modulo") + "_random",
-                      std::string(linear ? "linear" : "modulo") +
-                          ", randomized scaling (as published)",
-                      o, false, linear ? fig5_linear : fig5_modulo});
+    curves.push_back(
+        {std::string(linear ? "linear" : "modulo") + "_random",
+         std::string(linear ? "linear" : "modulo") + ", randomized scaling (as published)", o,
+         false, linear ? fig5_linear : fig5_modulo});
   }
   return curves;
 }
@@ -205,7 +206,7 @@ std::vector<Curve> fig5_published() {
 struct UncertaintyFigure {
   ControlSetup setup;
   Scheme which;
-  double sigma_z2;  // the caption's SI noise, for the SI model (a) panels
+  double sigma_z2;      // the caption's SI noise, for the SI model (a) panels
   std::string setting;  // the caption's setting in words, for titles
   Curve benchmark;
   std::vector<Curve> (*published)();
@@ -228,19 +229,22 @@ const UncertaintyFigure& uncertainty_figure(ControlFigure which) {
   static const UncertaintyFigure fig5 = [] {
     SimulationOptions benchmark = scheme(Scheme::tracking);
     benchmark.code = SensorCode::two_sided;
-    return UncertaintyFigure{
-        ControlSetup(2, 1, from_db(9), 5, 1),
-        Scheme::tracking,
-        12.0,
-        "SNR 9 dB, λ = 2, σ_W² = 1, Q = 5 I, r = 1, R = 10",
-        {"two_sided", "two-sided SI, full knowledge (benchmark)", benchmark},
-        fig5_published,
-        64,
-        1024,
-        {"authors_range", "the authors' range: L' from r' ∈ [r/3, 3r], R' ∈ [R/3, 3R]", true,
-         {1.0 / 3, 3.0}},
-        {"caption_range", "the caption's range L' ∈ [L/3, 3L], R' ∈ [R/3, 3R]", false,
-         {1.0 / 3, 3.0}}};
+    return UncertaintyFigure{ControlSetup(2, 1, from_db(9), 5, 1),
+                             Scheme::tracking,
+                             12.0,
+                             "SNR 9 dB, λ = 2, σ_W² = 1, Q = 5 I, r = 1, R = 10",
+                             {"two_sided", "two-sided SI, full knowledge (benchmark)", benchmark},
+                             fig5_published,
+                             64,
+                             1024,
+                             {"authors_range",
+                              "the authors' range: L' from r' ∈ [r/3, 3r], R' ∈ [R/3, 3R]",
+                              true,
+                              {1.0 / 3, 3.0}},
+                             {"caption_range",
+                              "the caption's range L' ∈ [L/3, 3L], R' ∈ [R/3, 3R]",
+                              false,
+                              {1.0 / 3, 3.0}}};
   }();
   return which == ControlFigure::fig4 ? fig4 : fig5;
 }
@@ -273,14 +277,12 @@ std::vector<PanelPlan> panel_plans(const ControlFigureRequest& request) {
   std::vector<PanelPlan> plans;
   if (request.figure == ControlFigure::fig3) {
     for (bool sensor_noise : {false, true}) {
-      const SiModel si =
-          sensor_noise ? SiModel::sensor_noise(1.0 / 8) : SiModel::correlation(0.9);
-      plans.push_back({name + (sensor_noise ? "_sensor_noise" : ""),
-                       "Fig. 3, Schemes 1-3: SNR 6 dB, λ = 2, σ_W² = 1, q = 5, r = 1, " +
-                           si_words(si),
-                       "stated", si,
-                       fig3_curves(optimal_encoder(fig3_setup, si, Representative::lattice)),
-                       runs, horizon});
+      const SiModel si = sensor_noise ? SiModel::sensor_noise(1.0 / 8) : SiModel::correlation(0.9);
+      plans.push_back(
+          {name + (sensor_noise ? "_sensor_noise" : ""),
+           "Fig. 3, Schemes 1-3: SNR 6 dB, λ = 2, σ_W² = 1, q = 5, r = 1, " + si_words(si),
+           "stated", si, fig3_curves(optimal_encoder(fig3_setup, si, Representative::lattice)),
+           runs, horizon});
     }
     return plans;
   }
@@ -301,8 +303,8 @@ std::vector<PanelPlan> panel_plans(const ControlFigureRequest& request) {
         plans.push_back({name + "_stated_" + range->stem + (sensor_noise ? "_sensor_noise" : ""),
                          label + " as stated: " + figure.setting + ", " + si_words(si) + ", " +
                              range->words + ", caption's tuple at E[A²] = 1",
-                         "stated", si, stated_curves(figure.benchmark, figure.which, *range),
-                         runs, horizon});
+                         "stated", si, stated_curves(figure.benchmark, figure.which, *range), runs,
+                         horizon});
       }
   return plans;
 }
@@ -368,7 +370,7 @@ std::vector<std::string> published_notes(const FigurePanel& panel, long authors_
       // error is ours scaled by sqrt(our runs / theirs), and the two combine.
       const double db = to_db(r.cost_mean[t - 1]), se = db_stderr(r, t - 1);
       const double figure_se = se * std::sqrt(static_cast<double>(curve.report.plan.options.runs) /
-                                               static_cast<double>(authors_runs));
+                                              static_cast<double>(authors_runs));
       const double z = (db - curve.published_db[k]) / std::hypot(se, figure_se);
       worst_z = std::max(worst_z, std::abs(z));
       compared = true;
@@ -378,9 +380,10 @@ std::vector<std::string> published_notes(const FigurePanel& panel, long authors_
     }
     lines.push_back(line + " | " + power_text(r));
   }
-  verdict = compared ? format("as published: the authors' code redrawn; levels at t = 100, 128 "
-                              "within %.1f combined standard errors of the published figure",
-                              worst_z)
+  verdict = compared ? format(
+                           "as published: the authors' code redrawn; levels at t = 100 and 128 "
+                           "within %.1f combined standard errors of the published figure",
+                           worst_z)
                      : "as published: the authors' code redrawn (T < 100: no published level)";
   return lines;
 }
@@ -397,10 +400,11 @@ std::vector<std::string> gap_notes(const FigurePanel& panel, std::string& verdic
     const std::size_t t = m.cost_mean.size() - 1;
     const double gap = to_db(m.cost_mean[t]) - to_db(l.cost_mean[t]);
     const double se = std::hypot(db_stderr(m, t), db_stderr(l, t));
-    lines.push_back(std::string("gap: modulo - linear, ") + scaling + format(
-                    " scaling, at t = %.0f: %+.3f +- %.3f dB", static_cast<double>(t + 1), gap,
-                    se) + " (standard errors combined as if independent: the curves share their "
-                          "random numbers, so this overstates the error)");
+    lines.push_back(
+        std::string("gap: modulo - linear, ") + scaling +
+        format(" scaling, at t = %.0f: %+.3f +- %.3f dB", static_cast<double>(t + 1), gap, se) +
+        " (standard errors combined as if independent: the curves share their "
+        "random numbers, so this overstates the error)");
     gaps += std::string(gaps.empty() ? "" : ", ") + scaling + format(" %+.2f dB", gap);
   }
   verdict = "as stated: modulo - linear at t = T: " + (gaps.empty() ? "n/a" : gaps);
@@ -483,9 +487,9 @@ FigurePanel run_panel(const PanelPlan& plan, const ControlSetup& setup,
 
 std::vector<ControlFigureInfo> control_figures() {
   std::vector<ControlFigureInfo> infos;
-  for (auto [which, name] : {std::pair{ControlFigure::fig3, "fig3"},
-                             std::pair{ControlFigure::fig4, "fig4"},
-                             std::pair{ControlFigure::fig5, "fig5"}})
+  for (auto [which, name] :
+       {std::pair{ControlFigure::fig3, "fig3"}, std::pair{ControlFigure::fig4, "fig4"},
+        std::pair{ControlFigure::fig5, "fig5"}})
     infos.push_back({which, name, caption_of(which)});
   return infos;
 }
@@ -499,9 +503,8 @@ ControlFigureReport run_control_figure(const ControlFigureRequest& request,
                                        const FigureProgress& progress) {
   request.validate();
   ControlFigureReport report{control_figures()[static_cast<std::size_t>(request.figure)], {}};
-  const ControlSetup setup = request.figure == ControlFigure::fig3
-                                 ? fig3_setup
-                                 : uncertainty_figure(request.figure).setup;
+  const ControlSetup setup =
+      request.figure == ControlFigure::fig3 ? fig3_setup : uncertainty_figure(request.figure).setup;
   for (const PanelPlan& plan : panel_plans(request)) {
     const std::size_t index = report.panels.size();
     report.panels.push_back(run_panel(plan, setup, [&](std::size_t done, std::size_t total) {

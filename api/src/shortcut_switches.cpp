@@ -42,7 +42,9 @@ Definition factor_switch(const std::string& name, double Shortcuts::*member, std
           [member](const Shortcuts& s) { return format_number(s.*member); }};
 }
 
-bool sends_state(const SchemeTraits& t) { return t.uses_scaling; }
+bool sends_state(const SchemeTraits& t) {
+  return t.uses_scaling;
+}
 
 const std::vector<Definition>& definitions() {
   static const std::vector<Definition> all{
@@ -65,7 +67,8 @@ const std::vector<Definition>& definitions() {
                     "Schemes 4-5, modulo code: the P_{t|t} of the power recursion and the next "
                     "prediction: posterior (the decoder's exact variance), constant (Fig. 4's "
                     "code: 10^(-1/20) (1-rho^2)/(1+(1-rho^2) SNR)) or linear-minus-1db (Fig. 5's "
-                    "code: the linear MSE without SI times 10^(-1/20))",
+                    "code: P_{t|t-1} / (1 + SNR P'/P'_X) times 10^(-1/20), P' and P'_X those of "
+                    "a linear code without SI at power factor 0.925 run alongside)",
                     [](const SchemeTraits& t) { return sends_state(t) && t.uses_modulo_code; }),
       factor_switch("power_factor", &Shortcuts::power_factor,
                     "Schemes 4-5: the sensor scales by this times its P_X (Fig. 5's code: 0.925 "

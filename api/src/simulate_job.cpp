@@ -124,9 +124,10 @@ std::string describe(const SimulationPlan& plan) {
   out << "scheme " << to_string(options.scheme) << " | lambda = " << setup.lambda()
       << ", sigma_W^2 = " << setup.sigma_w2() << ", SNR = " << to_db(setup.snr())
       << " dB, q = " << setup.q() << ", r = " << setup.r() << ", " << plan.si.describe();
-  if (simulate::scheme_traits(options).uses_code) {
-    out << " | code " << choice_name(options.code) << ", "
-        << (options.scaling == simulate::Scaling::worst_case ? "worst-case" : "randomized")
+  const simulate::SchemeTraits traits = simulate::scheme_traits(options);
+  if (traits.uses_code) out << " | code " << choice_name(options.code);
+  if (traits.uses_scaling) {
+    out << ", " << (options.scaling == simulate::Scaling::worst_case ? "worst-case" : "randomized")
         << " scaling, ";
     if (options.control_weight_range)
       out << "L'_t: the LQR gains of r' in [" << options.control_weight_range->low << ", "

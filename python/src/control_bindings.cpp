@@ -103,9 +103,8 @@ api::ShortcutValues shortcut_values(const py::object& given) {
                             "a dict {name: value}", "is not a dict");
   for (const auto& [key, value] : given.cast<py::dict>()) {
     const std::string name = py::str(key).cast<std::string>();
-    values[name] = py::isinstance<py::str>(value)
-                       ? value.cast<std::string>()
-                       : py::str(py::repr(value)).cast<std::string>();
+    values[name] = py::isinstance<py::str>(value) ? value.cast<std::string>()
+                                                  : py::str(py::repr(value)).cast<std::string>();
   }
   return values;
 }

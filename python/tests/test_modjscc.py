@@ -248,6 +248,17 @@ class CliEquality(unittest.TestCase):
                  control_weight_range=(5 / 3, 15), runs=40, horizon=9),
             ["--scheme", "uncertain", "--encoder", "linear", "--scaling", "random",
              "--control-weight-range", "1.6666666666666667,15", "--runs", "40", "--horizon", "9"])
+        self.check_simulation(
+            dict(scheme="tracking", encoder="linear", scaling="random", runs=24, horizon=8,
+                 shortcuts={"draw": "shared", "power_factor": 0.925, "decoder_si": "none",
+                            "tracking_cost": "state-and-control", "eta_start": "reference"}),
+            ["--scheme", "tracking", "--encoder", "linear", "--scaling", "random", "--runs", "24",
+             "--horizon", "8", "--draw", "shared", "--power-factor", "0.925", "--decoder-si",
+             "none", "--tracking-cost", "state-and-control", "--eta-start", "reference"])
+        with self.assertRaises(modjscc.ConflictingParameters):
+            modjscc.simulate(scheme="linear", shortcuts={"si_noise": "state-power"})
+        with self.assertRaises(modjscc.InvalidParameter):
+            modjscc.simulate(scheme="uncertain", shortcuts={"no_such_switch": "on"})
 
     def test_version_matches_cli(self):
         self.assertEqual(modjscc.__version__, "0.1.0")

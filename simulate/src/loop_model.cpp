@@ -87,9 +87,9 @@ LoopModel::LoopModel(const ControlSetup& setup, const SiModel& si, const Simulat
       options_(options),
       traits_(scheme_traits(options)),
       randomized_scaling_(traits_.uses_scaling && options.scaling == Scaling::randomized),
-      closed_form_(!traits_.uses_modulo_code ||
-                   (!traits_.sends_innovation &&
-                    options.shortcuts.modulo_mse != ModuloMse::posterior)),
+      closed_form_(
+          !traits_.uses_modulo_code ||
+          (!traits_.sends_innovation && options.shortcuts.modulo_mse != ModuloMse::posterior)),
       filters_with_posterior_(traits_.filters_with_posterior_variance &&
                               options.shortcuts.modulo_mse == ModuloMse::posterior),
       gains_(control_gains(setup, traits_.uses_reference, options.horizon, setup.r())),
@@ -117,13 +117,17 @@ double LoopModel::noise_power(double predicted, double sensor_power) const {
 double LoopModel::closed_form_filtered_variance(const SharedVariances& v) const {
   const double p_x = sensor_power(v), pz = noise_power(v.predicted, p_x);
   const double lowered_1db = std::pow(10.0, -1.0 / 20);  // the authors' "1 dB" was 10^(-1/20)
+  if (std::isinf(pz)) {  // no SI: the two-sided code sends the innovation like the linear one
+    const double p_enc = traits_.sends_innovation ? v.predicted : p_x;
+    return linear_.filtered_variance_without_si(v.predicted, p_enc) *
+           (traits_.sends_innovation ? 1.0 : shortcuts().linear_mse_factor);
+  }
   if (traits_.code == SensorCode::two_sided) return two_sided_.filtered_variance(v.predicted, pz);
   if (traits_.code == SensorCode::modulo) {
     if (shortcuts().modulo_mse == ModuloMse::constant) {
       // The normalized two-sided distortion at the SI of the prediction, lowered by "1 dB".
       const double s2 = si_.si_noise_ratio(v.predicted), one_minus_rho2 = s2 / (1 + s2);
-      return lowered_1db * one_minus_rho2 / (1 + one_minus_rho2 * setup_.snr()) *
-             setup_.sigma_w2();
+      return lowered_1db * one_minus_rho2 / (1 + one_minus_rho2 * setup_.snr()) * setup_.sigma_w2();
     }
     // ModuloMse::linear_minus_1db: P_{t|t-1} over the linear companion's 1 + SNR P'/P'_X.
     const LinearCompanion& c = *v.companion;
@@ -169,8 +173,8 @@ Assumption LoopModel::assumption(int t, RandomStream& scaling) const {
 }
 
 double LoopModel::companion_filtered_variance(const LinearCompanion& c) const {
-  return linear_.filtered_variance(c.predicted, std::numeric_limits<double>::infinity(),
-                                   LinearCompanion::power_factor * c.power.state_power());
+  return linear_.filtered_variance_without_si(
+      c.predicted, LinearCompanion::power_factor * c.power.state_power());
 }
 
 void LoopModel::advance(SharedVariances& v, double filtered, const Assumption& assumed) const {
@@ -199,7 +203,8 @@ StepEstimate LoopModel::two_sided_estimate(double x, double y, double channel_no
 
 StepEstimate LoopModel::estimate(double x, double y, double channel_noise, double prediction,
                                  double predicted, double pz, double state_power) const {
-  if (traits_.code == SensorCode::two_sided)
+  const bool without_si = std::isinf(pz);  // DecoderSi::none (linear and two-sided codes)
+  if (traits_.code == SensorCode::two_sided && !without_si)
     return two_sided_estimate(x, y, channel_noise, prediction, predicted, pz);
   // Schemes 2-3 send the prediction error at P_{t|t-1}; Schemes 4-5 the state at P_{X_t}, and
   // decode it with the prediction as prior, or the authors' N(0, P_{X_t}).
@@ -209,10 +214,12 @@ StepEstimate LoopModel::estimate(double x, double y, double channel_noise, doubl
                             ? CodedSource{x, state_power, y, 0.0, state_power}
                             : CodedSource{x, state_power, y, prediction, predicted};
   StepEstimate out;
-  if (traits_.code == SensorCode::linear) {
+  if (traits_.code != SensorCode::modulo) {  // linear, or two-sided without SI
     out.channel_input = LinearSensor().encode(c.source, c.p_enc);
-    out.mean = linear_.decode(out.channel_input + channel_noise, c.side_information, c.prior_mean,
-                              c.prior_variance, pz, c.p_enc);
+    const double b = out.channel_input + channel_noise;
+    out.mean = without_si ? linear_.decode_without_si(b, c.prior_mean, c.prior_variance, c.p_enc)
+                          : linear_.decode(b, c.side_information, c.prior_mean, c.prior_variance,
+                                           pz, c.p_enc);
   } else {
     out.channel_input = modulo_sensor_->encode(c.source, c.p_enc);
     const quadrature::PosteriorMoments posterior =

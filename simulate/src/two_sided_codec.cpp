@@ -13,8 +13,7 @@ struct TwoSidedSplit {
 };
 TwoSidedSplit two_sided_split(double prior_variance, double pz) {
   require_positive("prior_variance", prior_variance);
-  if (!(pz > 0)) throw invalid_parameter("pz", pz, "(0, inf]");
-  if (std::isinf(pz)) return {0.0, prior_variance};  // no SI: the innovation itself
+  require_positive("pz", pz);
   return {prior_variance / (prior_variance + pz), prior_variance * pz / (prior_variance + pz)};
 }
 

@@ -996,8 +996,13 @@ def plot_case(rng, index, cheap):
                 culprits=tuple(flag_of(c) for c in culprits))
 
 
-FIGURE_STEMS = {"fig3": ("fig3", "fig3_sensor_noise"), "fig4": ("fig4", "fig4_sensor_noise"),
-                "fig5": ("fig5", "fig5_sensor_noise")}
+# Figs. 4-5 (by default --as both): the published panel and the schemes as stated at two
+# gain ranges and two SI models.
+PANELS_AS_BOTH = ("published", "stated_authors_range", "stated_authors_range_sensor_noise",
+                  "stated_caption_range", "stated_caption_range_sensor_noise")
+FIGURE_STEMS = {"fig3": ("fig3", "fig3_sensor_noise"),
+                "fig4": tuple("fig4_" + p for p in PANELS_AS_BOTH),
+                "fig5": tuple("fig5_" + p for p in PANELS_AS_BOTH)}
 
 
 def reproduce_case(rng, index, cheap):

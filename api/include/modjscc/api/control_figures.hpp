@@ -26,7 +26,6 @@ struct ControlFigureInfo {
 /// The three figures, in order.
 std::vector<ControlFigureInfo> control_figures();
 
-
 struct ControlFigureRequest {
   ControlFigure figure = ControlFigure::fig3;
   /// Runs and horizon of every curve; when not given, the published curves take the authors'
@@ -40,8 +39,8 @@ struct ControlFigureRequest {
 /// One simulated curve.
 struct FigureCurve {
   std::string column, title;
-  std::string as;       ///< "published" or "stated"
-  bool dashed;          ///< worst-case scaling or an authors' shortcut: drawn dashed
+  std::string as;  ///< "published" or "stated"
+  bool dashed;     ///< worst-case scaling or an authors' shortcut: drawn dashed
   SimulateReport report;
   /// The published figure's level (dB) at t = 100 and t = 128, read from the authors' EPS.
   std::vector<double> published_db;

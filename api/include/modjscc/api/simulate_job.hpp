@@ -19,9 +19,9 @@ struct SimulateRequest {
   std::optional<simulate::Scheme> scheme;  ///< required
   ControlRequest control;
   CoefficientRequest coefficients;  ///< the modulo code's; optimized for the steady state if none
-  std::optional<simulate::SensorCode> encoder;          ///< Schemes 4-5 (modulo)
-  std::optional<simulate::Scaling> scaling;             ///< Schemes 4-5 (worst)
-  std::optional<simulate::FactorRange> l_range;         ///< Schemes 4-5 (1/3, 3)
+  std::optional<simulate::SensorCode> encoder;   ///< Schemes 4-5 (modulo)
+  std::optional<simulate::Scaling> scaling;      ///< Schemes 4-5 (worst)
+  std::optional<simulate::FactorRange> l_range;  ///< Schemes 4-5 (1/3, 3)
   /// Schemes 4-5, instead of l_range: the LQR gains of the control weights r' in [A, B]
   std::optional<simulate::FactorRange> control_weight_range;
   std::optional<double> reference;                      ///< Scheme 5 (10)
@@ -31,8 +31,8 @@ struct SimulateRequest {
   std::optional<simulate::PxRecursion> px_recursion;    ///< Schemes 4-5 (compound)
   /// The authors' shortcuts by name (shortcut_switches()), values as typed
   ShortcutValues shortcuts;
-  long runs = 1024;                                     ///< in [2, 2^24]
-  long horizon = 100;                                   ///< in [1, 100000]
+  long runs = 1024;    ///< in [2, 2^24]
+  long horizon = 100;  ///< in [1, 100000]
   std::uint64_t seed = 1;
 
   /// Throws missing_parameter (no scheme), invalid_parameter (a bad value) or
@@ -77,10 +77,11 @@ struct SimulationHooks {
 SimulateReport run_simulation(SimulationPlan plan, const SimulationHooks& hooks = {});
 
 /// scheme, runs, horizon, cost_mean, cost_stderr, predicted_cost (at t = T; null where there
-/// is no prediction), prediction, channel_power, seed, and alpha, beta, delta, representative
-/// when the modulo code runs; where the sensor has a gain range (Schemes 4-5), gain_range:
-/// [worst, other] of L_1's state component (and for Scheme 5 gain_range_eta). Full gives the whole curves instead (t, cost_mean, cost_stderr,
-/// predicted_cost as lists) and adds si_model.
+/// is no prediction), prediction, channel_power, channel_power_stderr, seed, and alpha, beta,
+/// delta, representative when the modulo code runs; where the sensor has a gain range (Schemes
+/// 4-5), gain_range: [worst, other] of L_1's state component (and for Scheme 5 gain_range_eta).
+/// Full gives the whole curves instead (t, cost_mean, cost_stderr, predicted_cost as lists) and
+/// adds si_model.
 Json to_json(const SimulateReport& report, Detail detail = Detail::standard);
 
 }  // namespace modjscc::api

@@ -68,8 +68,8 @@ enum class SiNoise {
 /// The P_{t|t} of the modulo code sending the state (Schemes 4-5), for the sensor's power
 /// recursion and the controller's next prediction.
 enum class ModuloMse {
-  posterior,  ///< the decoder's exact posterior variance (the scheme as stated)
-  constant,   ///< 10^(-1/20) (1 - rho^2)/(1 + (1 - rho^2) SNR) sigma_W^2 (Fig. 4's code)
+  posterior,         ///< the decoder's exact posterior variance (the scheme as stated)
+  constant,          ///< 10^(-1/20) (1 - rho^2)/(1 + (1 - rho^2) SNR) sigma_W^2 (Fig. 4's code)
   linear_minus_1db,  ///< the linear code's MSE without SI, 1/(1/P_{t|t-1} + SNR/P_X), times
                      ///< 10^(-1/20) (Fig. 5's code)
 };
@@ -151,8 +151,8 @@ struct SimulationOptions {
   DecoderPrior decoder_prior = DecoderPrior::prediction;  ///< SchemeTraits::uses_decoder_prior
   PxRecursion px_recursion = PxRecursion::compound;       ///< SchemeTraits::uses_scaling
   Shortcuts shortcuts;  ///< the authors' shortcuts, all off by default
-  int runs = 1024;                                        ///< R in [2, 2^24]
-  int horizon = 100;                                      ///< T in [1, 100000]
+  int runs = 1024;      ///< R in [2, 2^24]
+  int horizon = 100;    ///< T in [1, 100000]
   std::uint64_t seed = 1;
   /// Called on the calling thread after each block of runs with (runs done, runs).
   std::function<void(long, long)> progress;

@@ -24,9 +24,13 @@ class LinearController {
                 double p_enc) const;
   /// Its MSE P_post = 1/(1/v + 1/P_Z + SNR/P_enc) (Scheme 2: v = P_enc, SPEC §2's SDR).
   double filtered_variance(double prior_variance, double pz, double p_enc) const;
+  /// The same without SI (the authors' Fig. 5 decoders): the limit P_Z -> inf.
+  double decode_without_si(double b, double prior_mean, double prior_variance, double p_enc) const;
+  double filtered_variance_without_si(double prior_variance, double p_enc) const;
   double snr() const noexcept { return snr_; }  ///< channel SNR (linear)
 
  private:
+  double posterior_variance(double prior_variance, double si_precision, double p_enc) const;
   double snr_;
 };
 
