@@ -115,12 +115,33 @@ std::vector<std::string> legend_titles(const api::FigurePanel& panel) {
   return titles;
 }
 
+// The y range of the curves after their first 5% of steps (the levels, not the start-up: a
+// loop started at X_1 = 0 begins tens of dB below its level).
+std::pair<double, double> level_range(const api::FigurePanel& panel) {
+  double low = 1e300, high = -1e300;
+  for (const api::FigureCurve& curve : panel.curves) {
+    const auto& mean = curve.report.result.cost_mean;
+    for (std::size_t t = mean.size() / 20; t < mean.size(); ++t) {
+      low = std::min(low, to_db(mean[t]));
+      high = std::max(high, to_db(mean[t]));
+    }
+  }
+  const double margin = std::max(0.1 * (high - low), 0.05);
+  return {low - margin, high + margin};
+}
+
 void draw(const GnuplotPicture& picture, const api::FigurePanel& panel) {
-  std::ostringstream script;
+  std::ostringstream script, ranges;
   script.precision(10);
+  ranges.precision(10);
+  if (!panel.curves.empty()) {
+    const auto [low, high] = level_range(panel);
+    ranges << "set yrange [" << low << ":" << high << "]\n";
+  }
   const std::string title =
       wrapped(panel.title) + (panel.verdict.empty() ? "" : "\n" + wrapped(panel.verdict));
-  script << picture.preamble() << "set title " << gnuplot_quoted(title) << " noenhanced\n"
+  script << picture.preamble() << ranges.str() << "set title " << gnuplot_quoted(title)
+         << " noenhanced\n"
          << "set xlabel 't'\nset ylabel 'average cost J̄_t (dB)' noenhanced\nset grid\n"
          << "set key below noenhanced\nset style fill transparent solid 0.18 noborder\n"
          << "set autoscale xfix\n";
