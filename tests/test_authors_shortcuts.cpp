@@ -116,7 +116,9 @@ const api::FigurePanel& panel(const api::ControlFigureReport& report, const std:
   throw std::runtime_error("no panel " + stem);
 }
 
-double db(double cost) { return 10 * std::log10(cost); }
+double db(double cost) {
+  return 10 * std::log10(cost);
+}
 
 // Each published curve at t = 100 and 128 against the published figure: within 3.5 standard
 // errors of the difference (ours and the figure's, of the authors' run count).

@@ -236,6 +236,27 @@ TEST(CliReproduce, Fig3ShowsModuloBetweenTheBenchmarkAndLinearAtThePublishedLeve
   }
 }
 
+TEST(CliReproduce, Fig5FilesAreTheSameBytesForAnyThreadCount) {
+  const std::string folder = testing::TempDir() + "modjscc_fig5_threads";
+  const std::string args = "reproduce fig5 --quiet --runs 40 --horizon 12 --out " + folder;
+  std::vector<std::string> first;
+  for (const char* threads : {"OMP_NUM_THREADS=1", "OMP_NUM_THREADS=2"}) {
+    ASSERT_EQ(run_cli(args, threads).status, 0);
+    std::vector<std::string> files;
+    for (const std::string panel : {"_published", "_stated_authors_range"})
+      for (const std::string ext : {".csv", ".png"})
+        files.push_back(read_file(folder + "/fig5" + panel + ext));
+    if (first.empty()) {
+      first = files;
+      continue;
+    }
+    for (std::size_t k = 0; k < files.size(); ++k) {
+      EXPECT_FALSE(files[k].empty()) << k;
+      EXPECT_EQ(files[k], first[k]) << k;
+    }
+  }
+}
+
 TEST(CliReproduce, Fig4AndFig5WriteEveryPanelAndTheirVerdicts) {
   const std::string folder = testing::TempDir() + "modjscc_fig45";
   for (const std::string figure : {"fig4", "fig5"}) {
