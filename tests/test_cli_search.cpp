@@ -87,6 +87,28 @@ TEST(CliTable, RowsInGridOrderSameBytesForAnyThreadCount) {
             "sdr_linear,sdr_two_sided,status,");
 }
 
+TEST(CliTable, ALogGetsStatusLinesAtTheProgressInterval) {
+  // stderr is a file here, as in a Slurm log: no bar, a status line at most every interval.
+  const std::string out = testing::TempDir() + "modjscc_table_progress.csv";
+  const std::string args = "table --snr-db 0:20:10 --px-over-pz-db 0:10:10 --out " + out;
+  const CliRun logged = run_cli(args + " --progress-interval 0.000001");
+  ASSERT_EQ(logged.status, 0) << logged.err;
+  EXPECT_NE(logged.err.find("modjscc table: 1/6 points (16.7%), "), std::string::npos)
+      << logged.err;
+  EXPECT_NE(logged.err.find(" points/s, ETA "), std::string::npos) << logged.err;
+  EXPECT_NE(logged.err.find("modjscc table: 6/6 points (100.0%), "), std::string::npos);
+  EXPECT_NE(logged.err.find(", done in "), std::string::npos) << logged.err;
+  EXPECT_EQ(logged.err.find('\r'), std::string::npos) << "no bar in a log";
+  for (const char* silent : {" --progress-interval 0", " --quiet", ""}) {
+    const CliRun r = run_cli(args + silent);  // the default 30 s outlasts this job
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(r.err, "") << silent;
+  }
+  const CliRun bad = run_cli(args + " --progress-interval -1");
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.err.find("--progress-interval"), std::string::npos) << bad.err;
+}
+
 TEST(CliTable, KilledRunResumesToTheSameBytes) {
   const std::string dir = testing::TempDir();
   const std::string full = dir + "modjscc_uninterrupted.csv", resumed = dir + "modjscc_resumed.csv";

@@ -20,7 +20,8 @@ namespace {
 struct FigureFlags {
   api::ControlFigureRequest request;
   std::string out = ".";
-  bool quiet = false, json = false;
+  ProgressOptions progress;
+  bool json = false;
 };
 
 // Runs and horizon of a panel's curves (all alike), 0 when none was drawn.
@@ -192,7 +193,7 @@ void run_figure(const FigureFlags& flags) {
   std::optional<Progress> progress;
   const api::ControlFigureReport report =
       api::run_control_figure(flags.request, [&](std::size_t, std::size_t done, std::size_t total) {
-        if (!progress) progress.emplace(total, 0, flags.quiet);
+        if (!progress) progress.emplace(total, 0, flags.progress, "reproduce", "curves");
         progress->step();
         if (done == total) {
           progress->finish();
@@ -250,7 +251,7 @@ void add_control_figure_commands(CLI::App& reproduce) {
                       "print one JSON object {\"figure\", \"curves\": [...]} (each curve's "
                       "label, as, encoder, scaling, gain_range, channel_power, cost_db and "
                       "cost_stderr_db for t = 1..T) instead of the summary");
-    command->add_flag("--quiet", flags->quiet, "no progress bar on stderr");
+    add_progress_flags(*command, flags->progress);
     command->callback([flags] { run_figure(*flags); });
   }
 }

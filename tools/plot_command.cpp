@@ -19,7 +19,7 @@ namespace {
 struct PlotFlags {
   api::SdrCurvesRequest request;
   std::string snr_db = "-10:40:1", out;
-  bool quiet = false;
+  ProgressOptions progress;
 };
 
 void draw(const GnuplotPicture& picture, const api::SdrCurvesReport& report) {
@@ -68,7 +68,7 @@ void run_plot(PlotFlags& flags) {
   check_output_file("out", data_path);
   flags.request.snr_db = api::parse_grid("snr_db", flags.snr_db, -300, 300);
   flags.request.validate();
-  Progress progress(flags.request.snr_db.size(), 0, flags.quiet);
+  Progress progress(flags.request.snr_db.size(), 0, flags.progress, "plot", "SNR points");
   const api::SdrCurvesReport report = api::run_sdr_curves(flags.request, [&] { progress.step(); });
   progress.finish();
   write_output(data_path, csv_text(report));
@@ -76,12 +76,12 @@ void run_plot(PlotFlags& flags) {
   write_stdout("wrote " + flags.out + " and " + data_path + "\n");
 }
 
-// --out (the picture; its data go beside it) and --quiet.
+// --out (the picture; its data go beside it), --quiet and --progress-interval.
 void add_picture_options(CLI::App& command, PlotFlags& flags) {
   CLI::Option* out = add_text(command, "out", flags.out,
                               "picture, .png or .svg; its data go to the same name with .csv");
   if (flags.out.empty()) out->required();
-  command.add_flag("--quiet", flags.quiet, "no progress bar on stderr");
+  add_progress_flags(command, flags.progress);
 }
 
 }  // namespace

@@ -17,7 +17,8 @@ namespace {
 struct SdrFlags {
   api::SdrRequest request;
   std::string input, out;
-  bool json = false, quiet = false;
+  ProgressOptions progress;
+  bool json = false;
 };
 
 std::string summary(const api::Json& r, const std::string& status, bool si_from_correlation) {
@@ -51,7 +52,7 @@ std::string summary(const api::Json& r, const std::string& status, bool si_from_
 // Rows of a CSV batch, each validated before any work; CSV out (JSON lines with --json).
 void run_batch(const SdrFlags& flags) {
   const std::vector<api::SdrBatchRow> rows = api::read_sdr_batch(flags.input, flags.request);
-  Progress progress(rows.size(), 0, flags.quiet);
+  Progress progress(rows.size(), 0, flags.progress, "sdr --input", "rows");
   const std::vector<api::SdrReport> reports =
       api::run_sdr_batch(flags.input, rows, [&] { progress.step(); });
   progress.finish();
@@ -107,7 +108,7 @@ void add_sdr_command(CLI::App& app) {
            "CSV of points (header snr_db,pz,alpha,beta,delta[,px][,representative]; absent "
            "columns take --px and --representative); writes one CSV row per point");
   add_text(*sdr, "out", flags->out, "write the result to FILE (atomically) instead of stdout");
-  sdr->add_flag("--quiet", flags->quiet, "no progress bar on stderr (--input)");
+  add_progress_flags(*sdr, flags->progress);
   sdr->callback([flags] { run_sdr(*flags); });
 }
 

@@ -20,7 +20,8 @@ namespace {
 struct SimulateFlags {
   api::SimulateRequest request;
   std::string out;
-  bool json = false, quiet = false;
+  ProgressOptions progress;
+  bool json = false;
 };
 
 std::string csv_text(const api::SimulateReport& report) {
@@ -54,7 +55,7 @@ void run_simulate(const SimulateFlags& flags) {
   }
   Progress progress(static_cast<std::size_t>(options.runs),
                     hooks.resume ? static_cast<std::size_t>(hooks.resume->runs_done) : 0,
-                    flags.quiet);
+                    flags.progress, "simulate", "runs");
   hooks.progress = [&](long done, long) { progress.advance_to(static_cast<std::size_t>(done)); };
   const api::SimulateReport report = api::run_simulation(plan, hooks);
   progress.finish();
@@ -154,7 +155,7 @@ void add_simulate_command(CLI::App& app) {
   command->add_flag("--json", flags->json,
                     "one JSON object for t = T (keys scheme, runs, horizon, cost_mean, "
                     "cost_stderr, predicted_cost, ...) instead of the CSV");
-  command->add_flag("--quiet", flags->quiet, "no progress bar on stderr");
+  add_progress_flags(*command, flags->progress);
   command->callback([flags] { run_simulate(*flags); });
 }
 

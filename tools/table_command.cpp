@@ -24,7 +24,7 @@ struct TableFlags {
   std::string snr_db = "-10:40:1", px_over_pz_db = "-10:30:1", out;
   Representative representative = Representative::lattice;
   api::TableFormat format = api::TableFormat::csv;
-  bool quiet = false;
+  ProgressOptions progress;
 };
 
 // The start time, or SOURCE_DATE_EPOCH when set (the reproducible-builds convention), so that
@@ -58,7 +58,7 @@ void run_table(const TableFlags& flags) {
       "# " + version_line() + " | " + command + " | started " + utc_now();
   RowJournal journal(flags.out + ".partial", signature, provenance, request.size());
 
-  Progress progress(request.size(), journal.finished_count(), flags.quiet);
+  Progress progress(request.size(), journal.finished_count(), flags.progress, "table", "points");
   try {
     api::run_table(
         request, [&](std::size_t i) { return journal.has(i); },
@@ -101,7 +101,7 @@ void add_table_command(CLI::App& app) {
                                "csv (with a provenance line) or jsonl")
       ->default_str("csv");
   add_representative_option(*command, flags->representative);
-  command->add_flag("--quiet", flags->quiet, "no progress bar on stderr");
+  add_progress_flags(*command, flags->progress);
   command->callback([flags] { run_table(*flags); });
 }
 
