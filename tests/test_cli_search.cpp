@@ -2,6 +2,8 @@
 // determinism across thread counts, and resuming a killed table.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstdint>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -107,6 +109,73 @@ TEST(CliTable, ALogGetsStatusLinesAtTheProgressInterval) {
   const CliRun bad = run_cli(args + " --progress-interval -1");
   EXPECT_EQ(bad.status, 2);
   EXPECT_NE(bad.err.find("--progress-interval"), std::string::npos) << bad.err;
+}
+
+// FNV-1a in hex, as the parts' checksums (to forge a part that is well formed but wrong).
+std::string fnv(const std::string& text) {
+  std::uint64_t hash = 0xcbf29ce484222325ULL;
+  for (unsigned char c : text) hash = (hash ^ c) * 0x100000001b3ULL;
+  char out[17];
+  std::snprintf(out, sizeof out, "%016llx", static_cast<unsigned long long>(hash));
+  return out;
+}
+
+void write_text(const std::string& path, const std::string& text) {
+  std::ofstream(path, std::ios::binary) << text;
+}
+
+// A part with its first line edited and its checksum made to match again.
+std::string forged(const std::string& part, const std::string& from, const std::string& to) {
+  std::string body = part.substr(0, part.rfind("checksum "));
+  body.replace(body.find(from), from.size(), to);
+  return body + "checksum " + fnv(body) + "\n";
+}
+
+TEST(CliMerge, ShardsMergeToTheUnshardedBytesAndBadPartsAreRefused) {
+  const std::string dir = testing::TempDir() + "modjscc_merge_";
+  const std::string grid = "table --snr-db 0:20:5 --px-over-pz-db 0:20:10 --quiet --out ";
+  const std::string epoch = "SOURCE_DATE_EPOCH=1700000000";
+  ASSERT_EQ(run_cli(grid + dir + "whole.csv", epoch).status, 0);
+  std::vector<std::string> parts;
+  for (int k = 1; k <= 4; ++k) {
+    parts.push_back(dir + "p" + std::to_string(k));
+    const CliRun r = run_cli(grid + parts.back() + " --shard " + std::to_string(k) + "/4", epoch);
+    ASSERT_EQ(r.status, 0) << r.err;
+  }
+  // In any order, the parts give the unsharded file byte for byte.
+  const CliRun merged = run_cli("merge " + parts[2] + " " + parts[0] + " " + parts[3] + " " +
+                                parts[1] + " --out " + dir + "merged.csv");
+  ASSERT_EQ(merged.status, 0) << merged.err;
+  EXPECT_EQ(read_file(dir + "merged.csv"), read_file(dir + "whole.csv"));
+
+  auto refused = [&](const std::vector<std::string>& given, const std::string& said) {
+    std::string args = "merge";
+    for (const std::string& part : given) args += " " + part;
+    const CliRun r = run_cli(args + " --out " + dir + "refused.csv");
+    EXPECT_EQ(r.status, 2) << args;
+    EXPECT_NE(r.err.find(said), std::string::npos) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  };
+  refused({parts[0], parts[1], parts[3]}, "share 3/4 of the job is missing");
+  refused({parts[0], parts[1], parts[2], parts[3], parts[1]},
+          "'" + parts[1] + "' repeats share 2/4");
+  const std::string text = read_file(parts[2]);
+  write_text(dir + "truncated", text.substr(0, text.size() / 2));
+  refused({parts[0], parts[1], dir + "truncated", parts[3]}, "truncated or damaged");
+  std::string flipped = text;
+  flipped[flipped.find('\t', flipped.find("\n", flipped.find("\n") + 1)) + 3] ^= 1;
+  write_text(dir + "flipped", flipped);
+  refused({parts[0], parts[1], dir + "flipped", parts[3]}, "'" + dir + "flipped' is truncated");
+  write_text(dir + "old", forged(text, "modjscc 0.1.0", "modjscc 0.0.9"));
+  refused({parts[0], parts[1], dir + "old", parts[3]},
+          "'" + dir + "old' comes from another version");
+  write_text(dir + "other", forged(text, "--snr-db 0:20:5", "--snr-db 0:20:4"));
+  refused({parts[0], parts[1], dir + "other", parts[3]},
+          "'" + dir + "other' is a part of another job");
+  refused({dir + "whole.csv"}, "is not a part written by table --shard");
+  const CliRun bad = run_cli(grid + dir + "x --shard 5/4");
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.err.find("--shard = '5/4'"), std::string::npos) << bad.err;
 }
 
 TEST(CliTable, KilledRunResumesToTheSameBytes) {

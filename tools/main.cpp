@@ -7,6 +7,7 @@
 #include "control_figures.hpp"
 #include "example_command.hpp"
 #include "horizon_command.hpp"
+#include "merge_command.hpp"
 #include "optimize_command.hpp"
 #include "output_files.hpp"
 #include "plot_command.hpp"
@@ -41,6 +42,7 @@ int main(int argc, char** argv) {
   modjscc::cli::add_sdr_command(app);
   modjscc::cli::add_optimize_command(app);
   modjscc::cli::add_table_command(app);
+  modjscc::cli::add_merge_command(app);
   modjscc::cli::add_plot_commands(app);
   modjscc::cli::add_simulate_command(app);
   modjscc::cli::add_control_figure_commands(*app.get_subcommand("reproduce"));

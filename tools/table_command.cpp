@@ -3,6 +3,7 @@
 #include <cstdlib>
 #include <ctime>
 #include <memory>
+#include <optional>
 
 #include "modjscc/api/table_job.hpp"
 #include "modjscc/api/text_input.hpp"
@@ -11,6 +12,7 @@
 #include "progress.hpp"
 #include "request_flags.hpp"
 #include "row_journal.hpp"
+#include "table_parts.hpp"
 #include "version.hpp"
 
 // Rows are journaled as they finish. The output is assembled in grid order (SNR major) from the
@@ -24,6 +26,7 @@ struct TableFlags {
   std::string snr_db = "-10:40:1", px_over_pz_db = "-10:30:1", out;
   Representative representative = Representative::lattice;
   api::TableFormat format = api::TableFormat::csv;
+  std::optional<api::Shard> shard;
   ProgressOptions progress;
 };
 
@@ -53,15 +56,28 @@ void run_table(const TableFlags& flags) {
                               flags.px_over_pz_db + " --representative " +
                               to_string(flags.representative) + " --format " +
                               api::choice_name(flags.format);
-  const std::string signature = "modjscc table journal | " + version_line() + " | " + command;
+  const std::string share = flags.shard ? " | shard " + std::to_string(flags.shard->index) + "/" +
+                                              std::to_string(flags.shard->count)
+                                        : "";
+  const std::string signature =
+      "modjscc table journal | " + version_line() + " | " + command + share;
   const std::string provenance =
       "# " + version_line() + " | " + command + " | started " + utc_now();
   RowJournal journal(flags.out + ".partial", signature, provenance, request.size());
+  // A shard computes its share of the points only (the others count as done).
+  const api::Shard whole;
+  const api::Shard& mine = flags.shard ? *flags.shard : whole;
+  std::size_t share_size = 0, share_done = 0;
+  for (std::size_t i = 0; i < request.size(); ++i)
+    if (mine.holds(i)) {
+      ++share_size;
+      share_done += journal.has(i);
+    }
 
-  Progress progress(request.size(), journal.finished_count(), flags.progress, "table", "points");
+  Progress progress(share_size, share_done, flags.progress, "table", "points");
   try {
     api::run_table(
-        request, [&](std::size_t i) { return journal.has(i); },
+        request, [&](std::size_t i) { return journal.has(i) || !mine.holds(i); },
         [&](std::size_t i, const api::Json& row) {
           journal.append(i, csv ? csv_row(row) : json17(row));
           progress.step();
@@ -72,15 +88,12 @@ void run_table(const TableFlags& flags) {
   }
   progress.finish();
 
-  std::string text;
-  if (csv) {
-    text += journal.header() + "\n";
-    for (const std::string& column : api::table_columns())
-      text += (text.back() == '\n' ? "" : ",") + column;
-    text += "\n";
-  }
-  for (std::size_t i = 0; i < request.size(); ++i) text += journal.row(i) + "\n";
-  write_output(flags.out, text);
+  std::vector<std::string> rows(request.size());
+  for (std::size_t i = 0; i < request.size(); ++i)
+    if (mine.holds(i)) rows[i] = journal.row(i);
+  write_output(flags.out, flags.shard ? table_part_text(command, api::choice_name(flags.format),
+                                                        journal.header(), mine, rows)
+                                      : table_text(journal.header(), csv, rows));
   journal.remove();
 }
 
@@ -101,6 +114,10 @@ void add_table_command(CLI::App& app) {
                                "csv (with a provenance line) or jsonl")
       ->default_str("csv");
   add_representative_option(*command, flags->representative);
+  add_parsed(*command, "shard", flags->shard, api::parse_shard,
+             "compute only share K of N of the grid (points i with i mod N = K - 1) and write a "
+             "part for `modjscc merge`; 1 <= K <= N")
+      ->type_name("K/N");
   add_progress_flags(*command, flags->progress);
   command->callback([flags] { run_table(*flags); });
 }

@@ -195,6 +195,16 @@ void check_factor_range(const std::string& field, const std::string& shown,
 
 }  // namespace
 
+Shard parse_shard(const std::string& field, const std::string& text) {
+  const std::size_t slash = text.find('/');
+  if (slash == std::string::npos)
+    throw invalid_parameter(field, text, "K/N with 1 <= K <= N", "is not K/N");
+  const long count = parse_integer(field, text.substr(slash + 1), 1, 100000);
+  const long index = parse_integer(field, text.substr(0, slash), 1, 100000);
+  if (index > count) throw invalid_parameter(field, text, "K/N with 1 <= K <= N", "has K > N");
+  return {index, count};
+}
+
 simulate::FactorRange parse_factor_range(const std::string& field, const std::string& text) {
   const auto parts = split_fields(text);
   const simulate::FactorRange range =

@@ -28,6 +28,17 @@ simulate::FactorRange parse_factor_range(const std::string& field, const std::st
 /// The same checks for a range given as numbers.
 void require_factor_range(const std::string& field, const simulate::FactorRange& range);
 
+/// Share K of N of a job's points (1-based, GNU split's K/N): point i is share K's when
+/// i mod N = K - 1, so neighbouring points (of similar cost) go to different shares.
+struct Shard {
+  long index = 1, count = 1;
+  bool holds(std::size_t point) const {
+    return static_cast<long>(point % static_cast<std::size_t>(count)) == index - 1;
+  }
+};
+/// "K/N" with 1 <= K <= N <= 100000.
+Shard parse_shard(const std::string& field, const std::string& text);
+
 /// A grid: "START:STOP:STEP" (inclusive of STOP up to rounding) or a comma list "a,b,c". Range
 /// values are start + i*step rounded to 12 significant digits (so 0.1 steps print as 0.3, not
 /// 0.30000000000000004). Every value must be finite and lie in [lowest, highest]; at most a

@@ -1,0 +1,43 @@
+#include "merge_command.hpp"
+
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "output.hpp"
+#include "output_files.hpp"
+#include "request_flags.hpp"
+#include "table_parts.hpp"
+
+namespace modjscc::cli {
+namespace {
+
+struct MergeFlags {
+  std::vector<std::string> parts;
+  std::string out;
+};
+
+void run_merge(const MergeFlags& flags) {
+  if (flags.parts.empty())
+    throw std::invalid_argument("merge: no PART given: modjscc merge PART... --out FILE");
+  check_output_file("out", flags.out);
+  write_output(flags.out, merge_table_parts(flags.parts));  // every part checked first
+}
+
+}  // namespace
+
+void add_merge_command(CLI::App& app) {
+  auto flags = std::make_shared<MergeFlags>();
+  CLI::App* command = app.add_subcommand(
+      "merge",
+      "combine the parts of a sharded `table` job (written with --shard K/N) into exactly the file "
+      "one unsharded run writes (byte for byte with SOURCE_DATE_EPOCH set); refuses parts of "
+      "different jobs or versions, a missing or repeated share, and a truncated or damaged part");
+  command->add_option("parts", flags->parts, "the part files, one per share, in any order")
+      ->type_name("PART...");
+  add_text(*command, "out", flags->out, "the merged file (written atomically)")->required();
+  command->callback([flags] { run_merge(*flags); });
+}
+
+}  // namespace modjscc::cli
