@@ -957,6 +957,28 @@ def table_case(rng, index, cheap):
                 check=f"table_{fmt}", culprits=tuple(flag_of(c) for c in culprits))
 
 
+def merge_case(rng, index):
+    """`merge`: parts that are not parts, damaged, truncated or missing: refused naming the file."""
+    name = rng.choice(("part_1", "p 1.part", "ünï.part", "'; touch X"))
+    forms = (
+        "",
+        "t,cost_mean\n1,2\n",
+        "modjscc table part | modjscc 0.1.0 | modjscc table --snr-db 0 | format csv | shard 1/1 | "
+        "points 1\n# header\n0\tffff\t1,2\n",
+        "modjscc table part | " + "x" * rng.randint(0, 40) + "\nchecksum 0\n",
+        "modjscc table part | a | b | format csv | shard 2/1 | points 3\nh\nchecksum "
+        + "%016x" % rng.getrandbits(64) + "\n",
+    )
+    content = repr(rng.choice(forms)) if rng.random() < 0.8 else repr(
+        bytes(rng.getrandbits(8) for _ in range(rng.randint(1, 64))))
+    argv = ["merge", name, "--out=merged.csv"]
+    if rng.random() < 0.2:
+        return Case(index, "cli", "merge", "merge", "error", QUICK_LIMIT, note="no such part",
+                    argv=["merge", "missing.part", "--out=merged.csv"], names_file="missing.part")
+    return Case(index, "cli", "merge", "merge", "error", QUICK_LIMIT, note="not a valid part",
+                argv=argv, files={name: content}, names_file=name)
+
+
 def plot_case(rng, index, cheap):
     """`plot sdr`: a small valid figure, or refused options."""
     fields = dict(rng.choice(({"si_correlation": rounded(rng, rng.uniform(0.3, 0.99))},
@@ -1097,6 +1119,7 @@ CLI_CLASSES = (
     ("batch", "cheap", 12, lambda rng, i, c: batch_case(rng, i)),
     ("table", "cheap", 5, lambda rng, i, c: table_case(rng, i, True)),
     ("plot", "cheap", 3, lambda rng, i, c: plot_case(rng, i, True)),
+    ("merge", "cheap", 2, lambda rng, i, c: merge_case(rng, i)),
     ("reproduce", "cheap", 3, lambda rng, i, c: reproduce_case(rng, i, True)),
     ("path", "cheap", 8, lambda rng, i, c: path_case(rng, i)),
     ("io", "cheap", 3, lambda rng, i, c: io_failure_case(rng, i)),
@@ -1622,7 +1645,7 @@ def read_help(cli):
 def help_problems(commands):
     """Subcommands without a generator, and choice words the fuzzer does not know."""
     covered = {(), ("sdr",), ("optimize",), ("table",), ("bounds",), ("horizon",), ("simulate",),
-               ("plot",), ("plot", "sdr"), ("reproduce",), ("example",)}
+               ("plot",), ("plot", "sdr"), ("reproduce",), ("example",), ("merge",)}
     covered |= {("reproduce", f) for f in ("fig2", "fig3", "fig4", "fig5")}
     problems = []
     for path, info in commands.items():
