@@ -52,6 +52,7 @@ if(TARGET modjscc_cli)
       DEFINITIONS MODJSCC_CLI_PATH="$<TARGET_FILE:modjscc_cli>")
     add_dependencies(${name} modjscc_cli)
   endforeach()
+  target_include_directories(test_cli_search PRIVATE ${PROJECT_SOURCE_DIR}/tools)
   # The README's command-line reference is what --help prints.
   add_test(NAME cli_reference_in_readme
            COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:modjscc_cli>

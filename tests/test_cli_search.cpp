@@ -3,12 +3,12 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <cstdint>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
 #include <string>
 
+#include "checksum.hpp"  // the tool's, to forge a part that is well formed but wrong
 #include "cli_runner.hpp"
 
 namespace {
@@ -111,15 +111,6 @@ TEST(CliTable, ALogGetsStatusLinesAtTheProgressInterval) {
   EXPECT_NE(bad.err.find("--progress-interval"), std::string::npos) << bad.err;
 }
 
-// FNV-1a in hex, as the parts' checksums (to forge a part that is well formed but wrong).
-std::string fnv(const std::string& text) {
-  std::uint64_t hash = 0xcbf29ce484222325ULL;
-  for (unsigned char c : text) hash = (hash ^ c) * 0x100000001b3ULL;
-  char out[17];
-  std::snprintf(out, sizeof out, "%016llx", static_cast<unsigned long long>(hash));
-  return out;
-}
-
 void write_text(const std::string& path, const std::string& text) {
   std::ofstream(path, std::ios::binary) << text;
 }
@@ -128,7 +119,7 @@ void write_text(const std::string& path, const std::string& text) {
 std::string forged(const std::string& part, const std::string& from, const std::string& to) {
   std::string body = part.substr(0, part.rfind("checksum "));
   body.replace(body.find(from), from.size(), to);
-  return body + "checksum " + fnv(body) + "\n";
+  return body + "checksum " + modjscc::cli::checksum(body) + "\n";
 }
 
 TEST(CliMerge, ShardsMergeToTheUnshardedBytesAndBadPartsAreRefused) {

@@ -117,12 +117,9 @@ double LoopModel::noise_power(double predicted, double sensor_power) const {
 double LoopModel::closed_form_filtered_variance(const SharedVariances& v) const {
   const double p_x = sensor_power(v), pz = noise_power(v.predicted, p_x);
   const double lowered_1db = std::pow(10.0, -1.0 / 20);  // the authors' "1 dB" was 10^(-1/20)
-  if (std::isinf(pz)) {  // no SI: the two-sided code sends the innovation like the linear one
-    const double p_enc = traits_.sends_innovation ? v.predicted : p_x;
-    return linear_.filtered_variance_without_si(v.predicted, p_enc) *
-           (traits_.sends_innovation ? 1.0 : shortcuts().linear_mse_factor);
-  }
-  if (traits_.code == SensorCode::two_sided) return two_sided_.filtered_variance(v.predicted, pz);
+  const bool without_si = std::isinf(pz);  // the two-sided code then sends like the linear one
+  if (traits_.code == SensorCode::two_sided && !without_si)
+    return two_sided_.filtered_variance(v.predicted, pz);
   if (traits_.code == SensorCode::modulo) {
     if (shortcuts().modulo_mse == ModuloMse::constant) {
       // The normalized two-sided distortion at the SI of the prediction, lowered by "1 dB".
@@ -133,8 +130,10 @@ double LoopModel::closed_form_filtered_variance(const SharedVariances& v) const 
     const LinearCompanion& c = *v.companion;
     return lowered_1db * v.predicted * companion_filtered_variance(c) / c.predicted;
   }
-  if (traits_.sends_innovation) return linear_.filtered_variance(v.predicted, pz, v.predicted);
-  return shortcuts().linear_mse_factor * linear_.filtered_variance(v.predicted, pz, p_x);
+  const double p_enc = traits_.sends_innovation ? v.predicted : p_x;
+  const double linear = without_si ? linear_.filtered_variance_without_si(v.predicted, p_enc)
+                                   : linear_.filtered_variance(v.predicted, pz, p_enc);
+  return traits_.sends_innovation ? linear : shortcuts().linear_mse_factor * linear;
 }
 
 GainRange LoopModel::gain_range(int t) const {
@@ -177,20 +176,17 @@ double LoopModel::companion_filtered_variance(const LinearCompanion& c) const {
       c.predicted, LinearCompanion::power_factor * c.power.state_power());
 }
 
-void LoopModel::advance(SharedVariances& v, double filtered, const Assumption& assumed) const {
-  if (v.companion) {
-    LinearCompanion& c = *v.companion;
-    const double companion_filtered = companion_filtered_variance(c);
-    c.power.advance(A_, assumed.gain, assumed.reference, assumed.true_gain, assumed.true_reference,
-                    companion_filtered, c.eta_filtered);
-    c.eta_filtered += companion_filtered;
-    c.predicted = setup_.lambda() * setup_.lambda() * companion_filtered + setup_.sigma_w2();
-  }
+void LoopModel::advance_loop(LoopVariances& v, double filtered, const Assumption& assumed) const {
   v.power.advance(A_, assumed.gain, assumed.reference, assumed.true_gain, assumed.true_reference,
                   filtered, v.eta_filtered);
   v.eta_filtered += filtered;
   const double lambda = setup_.lambda();
   v.predicted = lambda * lambda * filtered + setup_.sigma_w2();
+}
+
+void LoopModel::advance(SharedVariances& v, double filtered, const Assumption& assumed) const {
+  if (v.companion) advance_loop(*v.companion, companion_filtered_variance(*v.companion), assumed);
+  advance_loop(v, filtered, assumed);
 }
 
 StepEstimate LoopModel::two_sided_estimate(double x, double y, double channel_noise,

@@ -57,28 +57,30 @@ struct Assumption {
   double true_reference;
 };
 
-// The variances of the linear code's loop without SI at power factor 0.925, run beside the
-// modulo code's under ModuloMse::linear_minus_1db: Fig. 5's code took the modulo code's MSE
-// from the linear code's SNR P_{t|t-1}/P_X.
-struct LinearCompanion {
-  LinearCompanion(double sigma_w2, PxRecursion recursion, double eta_1)
+// One loop's variance recursion: P_{t|t-1}, P^eta_{t|t} and the sensor's power model behind
+// P_{X_t}.
+struct LoopVariances {
+  LoopVariances(double sigma_w2, PxRecursion recursion, double eta_1)
       : predicted(sigma_w2), power(sigma_w2, recursion, eta_1) {}
-  static constexpr double power_factor = 0.925;
-  double predicted;
-  double eta_filtered = 0;
-  SensorPowerModel power;
-};
-
-// What sensor and controller both compute at a step: P_{t|t-1}, P^eta_{t|t} and the sensor's
-// power model behind P_{X_t}.
-struct SharedVariances {
-  SharedVariances(double sigma_w2, PxRecursion recursion, double eta_1, bool with_companion)
-      : predicted(sigma_w2), power(sigma_w2, recursion, eta_1) {
-    if (with_companion) companion.emplace(sigma_w2, recursion, eta_1);
-  }
   double predicted;         // P_{t|t-1}
   double eta_filtered = 0;  // P^eta_{t|t}: eta_1 is known
   SensorPowerModel power;
+};
+
+// The variances of the linear code's loop without SI at power factor 0.925, run beside the
+// modulo code's under ModuloMse::linear_minus_1db: Fig. 5's code took the modulo code's MSE
+// from the linear code's SNR P_{t|t-1}/P_X.
+struct LinearCompanion : LoopVariances {
+  using LoopVariances::LoopVariances;
+  static constexpr double power_factor = 0.925;
+};
+
+// What sensor and controller both compute at a step.
+struct SharedVariances : LoopVariances {
+  SharedVariances(double sigma_w2, PxRecursion recursion, double eta_1, bool with_companion)
+      : LoopVariances(sigma_w2, recursion, eta_1) {
+    if (with_companion) companion.emplace(sigma_w2, recursion, eta_1);
+  }
   std::optional<LinearCompanion> companion;  // ModuloMse::linear_minus_1db only
 };
 
@@ -148,6 +150,8 @@ class LoopModel {
  private:
   // P_{t|t} of the linear companion (no SI, its own power factor).
   double companion_filtered_variance(const LinearCompanion& c) const;
+  // One loop's recursion from step t to t + 1, given its P_{t|t}.
+  void advance_loop(LoopVariances& v, double filtered, const Assumption& assumed) const;
   StepEstimate two_sided_estimate(double x, double y, double channel_noise, double prediction,
                                   double predicted, double pz) const;
 
