@@ -106,9 +106,11 @@ TEST(CliTable, ALogGetsStatusLinesAtTheProgressInterval) {
     ASSERT_EQ(r.status, 0) << r.err;
     EXPECT_EQ(r.err, "") << silent;
   }
-  const CliRun bad = run_cli(args + " --progress-interval -1");
-  EXPECT_EQ(bad.status, 2);
-  EXPECT_NE(bad.err.find("--progress-interval"), std::string::npos) << bad.err;
+  for (const char* value : {"-1", "nan", "inf", "''", "86401"}) {
+    const CliRun bad = run_cli(args + " --progress-interval " + value);
+    EXPECT_EQ(bad.status, 2) << value;
+    EXPECT_NE(bad.err.find("--progress-interval"), std::string::npos) << bad.err;
+  }
 }
 
 void write_text(const std::string& path, const std::string& text) {
@@ -164,9 +166,11 @@ TEST(CliMerge, ShardsMergeToTheUnshardedBytesAndBadPartsAreRefused) {
   refused({parts[0], parts[1], dir + "other", parts[3]},
           "'" + dir + "other' is a part of another job");
   refused({dir + "whole.csv"}, "is not a part written by table --shard");
-  const CliRun bad = run_cli(grid + dir + "x --shard 5/4");
-  EXPECT_EQ(bad.status, 2);
-  EXPECT_NE(bad.err.find("--shard = '5/4'"), std::string::npos) << bad.err;
+  for (const char* value : {"5/4", "0/4", "1/0", "nan/4", "1/inf", "''", "3"}) {
+    const CliRun bad = run_cli(grid + dir + "x --shard " + value);
+    EXPECT_EQ(bad.status, 2) << value;
+    EXPECT_NE(bad.err.find("--shard"), std::string::npos) << bad.err;
+  }
 }
 
 TEST(CliTable, KilledRunResumesToTheSameBytes) {

@@ -83,6 +83,9 @@ TEST(CliSimulate, TheAuthorsShortcutsAreFlagsCheckedInTheRequestLayer) {
   expect_usage_error("simulate --scheme uncertain --encoder linear --modulo-mse constant",
                      "--modulo-mse is not read by --scheme uncertain with --encoder linear");
   expect_usage_error("simulate --scheme uncertain --power-factor 0", "--power-factor = 0");
+  for (const char* bad : {"nan", "inf", "''", "101"})
+    expect_usage_error(std::string("simulate --scheme uncertain --linear-mse-factor ") + bad,
+                       "--linear-mse-factor");
   expect_usage_error("simulate --scheme uncertain --draw sometimes", "--draw = 'sometimes'");
   expect_usage_error("simulate --scheme linear --decoder-si synthetic",
                      "--decoder-si synthetic is the modulo decoder's");
