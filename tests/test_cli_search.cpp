@@ -165,12 +165,73 @@ TEST(CliMerge, ShardsMergeToTheUnshardedBytesAndBadPartsAreRefused) {
   write_text(dir + "other", forged(text, "--snr-db 0:20:5", "--snr-db 0:20:4"));
   refused({parts[0], parts[1], dir + "other", parts[3]},
           "'" + dir + "other' is a part of another job");
-  refused({dir + "whole.csv"}, "is not a part written by table --shard");
+  refused({dir + "whole.csv"}, "is not a part written by table or simulate --shard");
   for (const char* value : {"5/4", "0/4", "1/0", "nan/4", "1/inf", "''", "3"}) {
     const CliRun bad = run_cli(grid + dir + "x --shard " + value);
     EXPECT_EQ(bad.status, 2) << value;
     EXPECT_NE(bad.err.find("--shard"), std::string::npos) << bad.err;
   }
+}
+
+TEST(CliMerge, SimulationSharesMergeToTheUnshardedBytesAndBadPartsAreRefused) {
+  const std::string dir = testing::TempDir() + "modjscc_merge_sim_";
+  const std::string job = "simulate --scheme modulo --runs 4096 --horizon 8 --seed 3 --quiet";
+  const std::string epoch = "SOURCE_DATE_EPOCH=1700000000";
+  for (const std::string format : {"", " --json"}) {
+    const std::string whole = dir + "whole" + (format.empty() ? ".csv" : ".json");
+    ASSERT_EQ(run_cli(job + format + " --out " + whole, epoch).status, 0);
+    std::vector<std::string> parts;
+    for (int k = 1; k <= 4; ++k) {
+      parts.push_back(dir + "p" + std::to_string(k) + (format.empty() ? "" : "j"));
+      // Each share with another thread count: the runs' order is fixed, not the threads'.
+      const CliRun r =
+          run_cli(job + format + " --out " + parts.back() + " --shard " + std::to_string(k) + "/4",
+                  epoch + " OMP_NUM_THREADS=" + std::to_string(k));
+      ASSERT_EQ(r.status, 0) << r.err;
+    }
+    const CliRun merged = run_cli("merge " + parts[3] + " " + parts[1] + " " + parts[0] + " " +
+                                      parts[2] + " --out " + dir + "merged",
+                                  epoch);
+    ASSERT_EQ(merged.status, 0) << merged.err;
+    EXPECT_EQ(read_file(dir + "merged"), read_file(whole)) << format;
+  }
+
+  auto refused = [&](const std::vector<std::string>& given, const std::string& said) {
+    std::string args = "merge";
+    for (const std::string& part : given) args += " " + part;
+    const CliRun r = run_cli(args + " --out " + dir + "refused.csv");
+    EXPECT_EQ(r.status, 2) << args;
+    EXPECT_NE(r.err.find(said), std::string::npos) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  };
+  const std::vector<std::string> p = {dir + "p1", dir + "p2", dir + "p3", dir + "p4"};
+  refused({p[0], p[1], p[3]}, "share 3/4 of the job is missing");
+  refused({p[0], p[1], p[2], p[3], p[2]}, "'" + p[2] + "' repeats share 3/4");
+  const std::string text = read_file(p[1]);
+  write_text(dir + "truncated", text.substr(0, text.size() * 2 / 3));
+  refused({p[0], dir + "truncated", p[2], p[3]}, "'" + dir + "truncated' is truncated or damaged");
+  std::string flipped = text;  // one hexadecimal digit of an accumulated sum
+  flipped[flipped.find("0x1.", flipped.find("block ")) + 5] ^= 1;
+  write_text(dir + "flipped", flipped);
+  refused({p[0], dir + "flipped", p[2], p[3]}, "'" + dir + "flipped' is truncated or damaged");
+  write_text(dir + "old", forged(text, "modjscc 0.1.0", "modjscc 0.0.9"));
+  refused({p[0], dir + "old", p[2], p[3]}, "'" + dir + "old' comes from another version");
+  write_text(dir + "seed", forged(text, "seed 3", "seed 4"));
+  refused({p[0], dir + "seed", p[2], p[3]}, "'" + dir + "seed' is a part of another job");
+  // A table's part among a simulation's.
+  ASSERT_EQ(
+      run_cli("table --snr-db 0 --px-over-pz-db 0 --quiet --shard 1/1 --out " + dir + "table_part")
+          .status,
+      0);
+  refused({p[0], dir + "table_part", p[2], p[3]}, "is a part of another job");
+  // --shard needs --out, and at most one share per block of 1024 runs.
+  const CliRun no_out = run_cli(job + " --shard 1/4");
+  EXPECT_EQ(no_out.status, 2);
+  EXPECT_NE(no_out.err.find("--out is required with --shard"), std::string::npos) << no_out.err;
+  const CliRun too_many = run_cli(job + " --shard 1/5 --out " + dir + "x");
+  EXPECT_EQ(too_many.status, 2);
+  EXPECT_NE(too_many.err.find("--shard"), std::string::npos) << too_many.err;
+  EXPECT_NE(too_many.err.find("N <= 4"), std::string::npos) << too_many.err;
 }
 
 TEST(CliTable, KilledRunResumesToTheSameBytes) {

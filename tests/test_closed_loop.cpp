@@ -365,16 +365,87 @@ TEST(ClosedLoop, ResumingFromACheckpointGivesTheSameResult) {
   std::vector<modjscc::simulate::SimulationCheckpoint> saved;
   o.checkpoint = [&](const modjscc::simulate::SimulationCheckpoint& c) { saved.push_back(c); };
   const SimulationResult full = simulate_closed_loop(fig3, SiModel::correlation(0.9), o);
-  ASSERT_EQ(saved.size(), 3u);  // blocks of 4096 runs
-  EXPECT_EQ(saved.back().runs_done, 10001);
+  ASSERT_EQ(saved.size(), 10u);  // blocks of 1024 runs
+  EXPECT_EQ(saved.back().runs_done(), 10001);
   o.checkpoint = nullptr;
   for (std::size_t k = 0; k < saved.size(); ++k) {
     o.resume = saved[k];
     EXPECT_TRUE(bitwise_equal(full, simulate_closed_loop(fig3, SiModel::correlation(0.9), o)))
-        << "resumed after " << saved[k].runs_done << " runs";
+        << "resumed after " << saved[k].runs_done() << " runs";
   }
-  o.resume->mean.pop_back();  // a checkpoint of another horizon
+  o.resume->folded.mean.pop_back();  // a checkpoint of another horizon
   EXPECT_THROW(simulate_closed_loop(fig3, SiModel::correlation(0.9), o), std::invalid_argument);
+}
+
+// The blocks' summaries, folded in block order, are the whole job's bit for bit, however the
+// job is split into shares, and resuming a share gives its blocks again.
+TEST(ClosedLoop, SharesMergeToTheWholeJobBitForBit) {
+  SimulationOptions o = options_for(Scheme::uncertain, 5000, 15, 11);  // 5 blocks, the last short
+  o.encoder = paper_encoder;
+  o.scaling = modjscc::simulate::Scaling::randomized;
+  const SimulationResult full = simulate_closed_loop(fig3, SiModel::correlation(0.9), o);
+  for (long count : {1L, 2L, 3L, 5L}) {
+    std::vector<std::vector<modjscc::simulate::RunSummary>> shares;
+    for (long index = 1; index <= count; ++index) {
+      o.shard = {index, count};
+      shares.push_back(modjscc::simulate::simulate_share(fig3, SiModel::correlation(0.9), o));
+    }
+    std::vector<modjscc::simulate::RunSummary> blocks;
+    for (std::size_t b = 0; b < 5; ++b) blocks.push_back(shares[b % count][b / count]);
+    o.shard = {};
+    o.resume = modjscc::simulate::merge_shares(o.runs, o.horizon, blocks);
+    EXPECT_TRUE(bitwise_equal(full, simulate_closed_loop(fig3, SiModel::correlation(0.9), o)))
+        << count << " shares";
+    o.resume.reset();
+  }
+  // A share resumed from its checkpoints gives the same blocks.
+  o.shard = {2, 2};
+  std::vector<modjscc::simulate::SimulationCheckpoint> saved;
+  o.checkpoint = [&](const modjscc::simulate::SimulationCheckpoint& c) { saved.push_back(c); };
+  const auto blocks = modjscc::simulate::simulate_share(fig3, SiModel::correlation(0.9), o);
+  o.checkpoint = nullptr;
+  ASSERT_EQ(blocks.size(), 2u);  // blocks 1 and 3
+  for (const auto& checkpoint : saved) {
+    o.resume = checkpoint;
+    const auto again = modjscc::simulate::simulate_share(fig3, SiModel::correlation(0.9), o);
+    ASSERT_EQ(again.size(), 2u);
+    for (std::size_t j = 0; j < 2; ++j) {
+      EXPECT_EQ(again[j].mean, blocks[j].mean);
+      EXPECT_EQ(again[j].squares, blocks[j].squares);
+    }
+  }
+  // More shares than blocks, a share run as the whole job, and blocks of the wrong size.
+  o.resume.reset();
+  o.shard = {1, 6};
+  EXPECT_THROW(modjscc::simulate::simulate_share(fig3, SiModel::correlation(0.9), o),
+               modjscc::invalid_parameter);
+  o.shard = {1, 2};
+  EXPECT_THROW(simulate_closed_loop(fig3, SiModel::correlation(0.9), o),
+               modjscc::invalid_parameter);
+  EXPECT_THROW(modjscc::simulate::merge_shares(o.runs, o.horizon, blocks),
+               modjscc::invalid_parameter);
+}
+
+// Folding blocks (Chan et al.) keeps the mean and the sample variance of all the runs: against
+// two-pass sums over the same numbers.
+TEST(RunSummary, AppendingBlocksGivesTheTwoPassMeanAndVariance) {
+  std::vector<double> values;
+  for (int i = 0; i < 3000; ++i) values.push_back(1e3 + std::sin(0.37 * i) + 1e-3 * (i % 17));
+  modjscc::simulate::RunSummary all = modjscc::simulate::empty_summary(1);
+  for (std::size_t first = 0; first < values.size(); first += 700) {
+    modjscc::simulate::RunSummary block = modjscc::simulate::empty_summary(1);
+    for (std::size_t i = first; i < std::min(values.size(), first + 700); ++i)
+      block.add(&values[i], values[i]);
+    all.append(block);
+  }
+  double mean = 0, squares = 0, power = 0;
+  for (double v : values) mean += v / values.size();
+  for (double v : values) squares += (v - mean) * (v - mean);
+  for (double v : values) power += v;
+  EXPECT_EQ(all.runs, 3000);
+  EXPECT_NEAR(all.mean[0], mean, 1e-12 * mean);
+  EXPECT_NEAR(all.squares[0], squares, 1e-9 * squares);
+  EXPECT_NEAR(all.power_total, power, 1e-12 * power);
 }
 
 void expect_finite(const SimulationResult& r) {

@@ -97,6 +97,13 @@ void check_output_file(const std::string& field, const std::string& path) {
     refuse(field, path, "is in a folder the tool cannot write to (" + reason() + ")");
 }
 
+std::string journal_path(const std::string& out) {
+  struct stat info;
+  if (out.empty()) return "";
+  if (::stat(out.c_str(), &info) == 0 && !S_ISREG(info.st_mode)) return "";
+  return out + ".partial";
+}
+
 void check_output_folder(const std::string& field, const std::string& path) {
   if (path.empty()) refuse(field, path, "is empty: give a folder");
   struct stat info;

@@ -20,6 +20,10 @@ void check_output_file(const std::string& field, const std::string& path);
 /// The same for a folder the tool fills: `path` is a folder it may write to, or one it can make.
 void check_output_folder(const std::string& field, const std::string& path);
 
+/// Where the journal of a long job writing `out` goes: "OUT.partial" beside a regular file or
+/// a new path; "" (no journal) for no path, a device or FIFO, beside which nothing belongs.
+std::string journal_path(const std::string& out);
+
 /// Writes `text` to `path` as the header describes. Throws std::runtime_error naming the path
 /// and the system's reason.
 void write_output(const std::string& path, const std::string& text);

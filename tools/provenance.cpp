@@ -12,9 +12,14 @@ bool is_control(char c) {
   return static_cast<unsigned char>(c) < 0x20 || c == 0x7f;
 }
 
-std::string& recorded() {
-  static std::string line = "modjscc";
-  return line;
+std::vector<std::string>& recorded() {
+  static std::vector<std::string> arguments;
+  return arguments;
+}
+
+// Whether `argument` is `flag` with its value attached (--flag=VALUE), or alone.
+bool is_flag(const std::string& argument, const std::string& flag) {
+  return argument == flag || argument.rfind(flag + "=", 0) == 0;
 }
 
 // An argument as a shell reads it back, on one line: bare, in '...', or, with control characters
@@ -45,13 +50,33 @@ std::string quoted(const std::string& argument) {
 }  // namespace
 
 void record_command_line(int argc, char** argv) {
-  std::string line = "modjscc";
-  for (int i = 1; i < argc; ++i) line += " " + quoted(argv[i]);
-  recorded() = line;
+  record_command_line(std::vector<std::string>(argv + std::min(argc, 1), argv + argc));
+}
+
+void record_command_line(const std::vector<std::string>& arguments) {
+  recorded() = arguments;
+}
+
+std::vector<std::string> job_arguments() {
+  const std::vector<std::string>& all = recorded();
+  std::vector<std::string> job;
+  for (std::size_t i = 0; i < all.size(); ++i) {
+    if (all[i] == "--quiet") continue;
+    bool dropped = false;
+    for (const char* flag : {"--out", "--shard", "--progress-interval"})
+      if (is_flag(all[i], flag)) {
+        dropped = true;
+        if (all[i] == flag) ++i;  // its value follows
+      }
+    if (!dropped) job.push_back(all[i]);
+  }
+  return job;
 }
 
 std::string command_line() {
-  return recorded();
+  std::string line = "modjscc";
+  for (const std::string& argument : job_arguments()) line += " " + quoted(argument);
+  return line;
 }
 
 std::string provenance_line() {

@@ -3,12 +3,19 @@
 // command that wrote it.
 
 #include <string>
+#include <vector>
 
 namespace modjscc::cli {
 
 /// Remembers the command line (call once, from main).
 void record_command_line(int argc, char** argv);
-/// The recorded command line, arguments with spaces or quotes single-quoted.
+/// Remembers `arguments` (after the program's name) as the command line instead.
+void record_command_line(const std::vector<std::string>& arguments);
+/// The recorded arguments that make up the job: without where its output goes and how its
+/// progress shows (--out, --shard, --quiet, --progress-interval), so that a file's provenance
+/// is the same wherever it was written and however the job was split.
+std::vector<std::string> job_arguments();
+/// "modjscc" and the job's arguments, those with spaces or quotes single-quoted.
 std::string command_line();
 /// "modjscc 0.1.0 (git <revision>) | <command line>".
 std::string provenance_line();

@@ -25,6 +25,7 @@ std::string journal_line(std::size_t index, const std::string& row) {
 RowJournal::RowJournal(std::string path, const std::string& signature, const std::string& header,
                        std::size_t rows)
     : path_(std::move(path)), header_(header), rows_(rows), finished_(rows, false) {
+  if (path_.empty()) return;  // kept in memory only
   std::ifstream in(path_, std::ios::binary);
   std::vector<std::string> lines;
   if (in) {
@@ -83,6 +84,7 @@ std::size_t RowJournal::finished_count() const {
 void RowJournal::append(std::size_t index, const std::string& row) {
   rows_[index] = row;
   finished_[index] = true;
+  if (!file_) return;
   const std::string line = journal_line(index, row);
   if (std::fwrite(line.data(), 1, line.size(), file_) != line.size() || std::fflush(file_) != 0)
     throw std::runtime_error("cannot append to '" + path_ + "'");
@@ -91,7 +93,7 @@ void RowJournal::append(std::size_t index, const std::string& row) {
 void RowJournal::remove() {
   if (file_) std::fclose(file_);
   file_ = nullptr;
-  std::remove(path_.c_str());
+  if (!path_.empty()) std::remove(path_.c_str());
 }
 
 }  // namespace modjscc::cli

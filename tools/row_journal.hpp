@@ -15,6 +15,7 @@ class RowJournal {
   /// Opens the journal at `path` for the job `signature` with `rows` rows, or starts one with
   /// `header`. An existing journal keeps its own header (the first run's provenance). Throws
   /// std::invalid_argument when it belongs to another job, std::runtime_error on I/O errors.
+  /// An empty `path` keeps the rows in memory only.
   RowJournal(std::string path, const std::string& signature, const std::string& header,
              std::size_t rows);
   ~RowJournal();

@@ -3,15 +3,18 @@
 #include <iostream>
 #include <memory>
 #include <optional>
+#include <stdexcept>
 
 #include "modjscc/api/simulate_job.hpp"
 #include "modjscc/api/text_input.hpp"
+#include "modjscc/core/invalid_parameter.hpp"
 #include "output.hpp"
 #include "output_files.hpp"
 #include "progress.hpp"
 #include "provenance.hpp"
 #include "request_flags.hpp"
 #include "simulation_journal.hpp"
+#include "simulation_parts.hpp"
 #include "version.hpp"
 
 namespace modjscc::cli {
@@ -22,6 +25,10 @@ struct SimulateFlags {
   std::string out;
   ProgressOptions progress;
   bool json = false;
+  /// From `merge`: the job's every run, summed in (nothing is simulated), and the job's
+  /// signature the arguments must give.
+  std::optional<simulate::SimulationCheckpoint> complete;
+  std::string merged_signature;
 };
 
 std::string csv_text(const api::SimulateReport& report) {
@@ -40,32 +47,55 @@ std::string csv_text(const api::SimulateReport& report) {
 void run_simulate(const SimulateFlags& flags) {
   flags.request.validate();  // everything is checked before any work
   if (!flags.out.empty()) check_output_file("out", flags.out);
+  if (flags.request.shard && flags.out.empty())
+    throw missing_parameter(parameter_name("out") + " is required with " + parameter_name("shard") +
+                            " (the part goes there)");
   const api::SimulationPlan plan = api::plan_simulation(flags.request);
   const simulate::SimulationOptions& options = plan.options;
   api::SimulationHooks hooks;
-  // With --out, a checkpoint beside it after every block of runs: a killed job resumes.
+  // With --out, a checkpoint beside it after every batch of runs: a killed job resumes.
   std::optional<SimulationJournal> journal;
-  if (!flags.out.empty()) {
-    journal.emplace(flags.out + ".partial",
-                    "modjscc simulate journal | " + version_line() + " | " + api::signature(plan));
+  if (flags.complete) {
+    if (api::signature(plan) != flags.merged_signature)
+      throw std::invalid_argument(
+          "merge: the parts' arguments give another job with this version (" +
+          api::signature(plan) + "): merge them with the version that wrote them");
+    hooks.resume = flags.complete;
+  } else if (!journal_path(flags.out).empty()) {
+    const std::string share = flags.request.shard
+                                  ? " | shard " + std::to_string(options.shard.index) + "/" +
+                                        std::to_string(options.shard.count)
+                                  : "";
+    journal.emplace(journal_path(flags.out), "modjscc simulate journal | " + version_line() +
+                                                 " | " + api::signature(plan) + share);
     hooks.resume = journal->load(options.horizon);
-    hooks.checkpoint = [&](const simulate::SimulationCheckpoint& state) {
-      if (state.runs_done < options.runs) journal->save(state);
-    };
+    hooks.checkpoint = [&](const simulate::SimulationCheckpoint& state) { journal->save(state); };
   }
-  Progress progress(static_cast<std::size_t>(options.runs),
-                    hooks.resume ? static_cast<std::size_t>(hooks.resume->runs_done) : 0,
-                    flags.progress, "simulate", "runs");
+  long share_runs = 0;
+  for (long b = options.shard.index - 1; b < simulate::block_count(options.runs);
+       b += options.shard.count)
+    share_runs += simulate::block_runs(options.runs, b);
+  Progress progress(static_cast<std::size_t>(share_runs),
+                    hooks.resume ? static_cast<std::size_t>(hooks.resume->runs_done()) : 0,
+                    flags.complete ? ProgressOptions{true} : flags.progress, "simulate", "runs");
   hooks.progress = [&](long done, long) { progress.advance_to(static_cast<std::size_t>(done)); };
-  const api::SimulateReport report = api::run_simulation(plan, hooks);
-  progress.finish();
 
-  const std::string text = flags.json ? api::to_json(report).dump() + "\n" : csv_text(report);
+  std::string text;
+  if (flags.request.shard) {
+    const std::vector<simulate::RunSummary> blocks = api::run_simulation_share(plan, hooks);
+    progress.finish();
+    text = simulation_part_text(job_arguments(), api::signature(plan), options.runs,
+                                options.horizon, options.shard, blocks);
+  } else {
+    const api::SimulateReport report = api::run_simulation(plan, hooks);
+    progress.finish();
+    text = flags.json ? api::to_json(report).dump() + "\n" : csv_text(report);
+  }
   if (flags.out.empty()) {
     write_stdout(text);
   } else {
     write_output(flags.out, text);
-    journal->remove();
+    if (journal) journal->remove();
   }
 }
 
@@ -95,10 +125,7 @@ void add_shortcut_flags(CLI::App& command, api::ShortcutValues& values) {
   }
 }
 
-}  // namespace
-
-void add_simulate_command(CLI::App& app) {
-  auto flags = std::make_shared<SimulateFlags>();
+void add_simulate_command(CLI::App& app, std::shared_ptr<SimulateFlags> flags) {
   api::SimulateRequest& request = flags->request;
   CLI::App* command = app.add_subcommand(
       "simulate",
@@ -152,11 +179,40 @@ void add_simulate_command(CLI::App& app) {
       ->type_name("INT")
       ->default_str("1");
   add_text(*command, "out", flags->out, "write to FILE (atomically) instead of stdout");
+  add_parsed(*command, "shard", request.shard, api::parse_shard,
+             "simulate only share K of N of the runs (blocks of " +
+                 std::to_string(simulate::summary_block_runs) +
+                 " runs, block b is share b mod N + 1's; N at most the blocks) and write it to "
+                 "--out as a part for `modjscc merge`; 1 <= K <= N")
+      ->type_name("K/N");
   command->add_flag("--json", flags->json,
                     "one JSON object for t = T (keys scheme, runs, horizon, cost_mean, "
                     "cost_stderr, predicted_cost, ...) instead of the CSV");
   add_progress_flags(*command, flags->progress);
   command->callback([flags] { run_simulate(*flags); });
+}
+
+}  // namespace
+
+void add_simulate_command(CLI::App& app) {
+  add_simulate_command(app, std::make_shared<SimulateFlags>());
+}
+
+void write_merged_simulation(const MergedSimulation& merged, const std::string& out) {
+  auto flags = std::make_shared<SimulateFlags>();
+  flags->complete = merged.complete;
+  flags->merged_signature = merged.signature;
+  CLI::App app;
+  add_simulate_command(app, flags);
+  record_command_line(merged.arguments);  // the merged file's provenance
+  flags->out = out;                       // after the arguments, which hold no --out
+  std::vector<std::string> arguments(merged.arguments.rbegin(), merged.arguments.rend());
+  try {
+    app.parse(arguments);  // CLI11 takes them last first; the callback is run_simulate
+  } catch (const CLI::ParseError& error) {
+    throw std::invalid_argument("merge: the parts' arguments no longer parse (" +
+                                std::string(error.what()) + "): merge them with their version");
+  }
 }
 
 }  // namespace modjscc::cli

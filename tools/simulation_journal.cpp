@@ -1,6 +1,5 @@
 #include "simulation_journal.hpp"
 
-#include <cstdint>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -9,18 +8,12 @@
 #include "checksum.hpp"
 #include "output.hpp"
 #include "output_files.hpp"
+#include "summary_text.hpp"
 
 namespace modjscc::cli {
-namespace {
 
-std::string hex(double value) {
-  char text[40];
-  std::snprintf(text, sizeof text, "%a", value);
-  return text;
-}
-
-}  // namespace
-
+// The journal: the signature, the folded summary, "blocks N" and a share's N completed blocks,
+// the block in progress, then the checksum of everything before it.
 std::optional<simulate::SimulationCheckpoint> SimulationJournal::load(int horizon) const {
   std::ifstream in(path_, std::ios::binary);
   if (!in) return std::nullopt;
@@ -31,38 +24,38 @@ std::optional<simulate::SimulationCheckpoint> SimulationJournal::load(int horizo
     throw std::invalid_argument(path_ +
                                 " is the journal of another job; remove it to start "
                                 "this one");
-  // The last line is the checksum of everything before it.
   const std::size_t last = text.rfind("checksum ");
   if (last == std::string::npos ||
       text.substr(last) != "checksum " + checksum(text.substr(0, last)) + "\n")
     throw std::runtime_error(path_ +
                              " is damaged (its checksum does not match); remove it to "
                              "start the job again");
-  std::istringstream lines(text.substr(signature_.size() + 1, last - signature_.size() - 1));
-  simulate::SimulationCheckpoint state;
-  std::string line;
-  std::getline(lines, line);
-  std::istringstream head(line);
-  std::string power, power_squares;
-  head >> state.runs_done >> power >> power_squares;
-  state.power_total = std::strtod(power.c_str(), nullptr);
-  state.power_squares = std::strtod(power_squares.c_str(), nullptr);
-  for (int t = 0; t < horizon && std::getline(lines, line); ++t) {
-    const std::size_t space = line.find(' ');
-    if (space == std::string::npos) break;
-    state.mean.push_back(std::strtod(line.substr(0, space).c_str(), nullptr));
-    state.squares.push_back(std::strtod(line.substr(space + 1).c_str(), nullptr));
-  }
-  if (!head || state.mean.size() != static_cast<std::size_t>(horizon))
+  std::vector<std::string> lines;
+  std::istringstream body(text.substr(signature_.size() + 1, last - signature_.size() - 1));
+  for (std::string line; std::getline(body, line);) lines.push_back(line);
+  try {
+    simulate::SimulationCheckpoint state;
+    std::size_t at = 0;
+    state.folded = read_summary(lines, at, horizon);
+    long blocks = -1;
+    if (at >= lines.size() || std::sscanf(lines[at].c_str(), "blocks %ld", &blocks) != 1 ||
+        blocks < 0)
+      throw std::runtime_error("no block count");
+    ++at;
+    for (long b = 0; b < blocks; ++b) state.blocks.push_back(read_summary(lines, at, horizon));
+    state.current = read_summary(lines, at, horizon);
+    if (at != lines.size()) throw std::runtime_error("lines left over");
+    return state;
+  } catch (const std::runtime_error&) {
     throw std::runtime_error(path_ + " is damaged; remove it to start the job again");
-  return state;
+  }
 }
 
 void SimulationJournal::save(const simulate::SimulationCheckpoint& state) const {
-  std::string text = signature_ + "\n" + std::to_string(state.runs_done) + " " +
-                     hex(state.power_total) + " " + hex(state.power_squares) + "\n";
-  for (std::size_t t = 0; t < state.mean.size(); ++t)
-    text += hex(state.mean[t]) + " " + hex(state.squares[t]) + "\n";
+  std::string text = signature_ + "\n" + summary_text(state.folded) + "blocks " +
+                     std::to_string(state.blocks.size()) + "\n";
+  for (const simulate::RunSummary& block : state.blocks) text += summary_text(block);
+  text += summary_text(state.current);
   write_output(path_, text + "checksum " + checksum(text) + "\n");
 }
 

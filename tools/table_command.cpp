@@ -63,7 +63,7 @@ void run_table(const TableFlags& flags) {
       "modjscc table journal | " + version_line() + " | " + command + share;
   const std::string provenance =
       "# " + version_line() + " | " + command + " | started " + utc_now();
-  RowJournal journal(flags.out + ".partial", signature, provenance, request.size());
+  RowJournal journal(journal_path(flags.out), signature, provenance, request.size());
   // A shard computes its share of the points only (the others count as done).
   const api::Shard whole;
   const api::Shard& mine = flags.shard ? *flags.shard : whole;

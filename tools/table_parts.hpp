@@ -2,13 +2,14 @@
 // The output of `table`, whole or as the part one shard of it writes, and the merge of parts
 // back into exactly the file one unsharded run writes.
 //
-// A part: "modjscc table part | VERSION | COMMAND | format F | shard K/N | points P", the
-// unsharded run's header (its provenance line), one "index<TAB>checksum<TAB>row" line per point
-// of the share, then "checksum C" over everything before it.
+// A table part (job_parts.hpp) of job "COMMAND | format F | points P": the unsharded run's
+// header (its provenance line), then one "index<TAB>checksum<TAB>row" line per point of the
+// share.
 
 #include <string>
 #include <vector>
 
+#include "job_parts.hpp"
 #include "modjscc/api/text_input.hpp"
 
 namespace modjscc::cli {
@@ -22,9 +23,11 @@ std::string table_part_text(const std::string& command, const std::string& forma
                             const std::string& header, const api::Shard& shard,
                             const std::vector<std::string>& rows);
 
-/// The table file the parts at `paths` make up. Throws std::invalid_argument, naming the file,
-/// for a part that is not one, is truncated or damaged, comes from another version or job, or
-/// repeats a share, and naming the share for one that is missing.
-std::string merge_table_parts(const std::vector<std::string>& paths);
+/// Whether a part is a table's.
+bool is_table_part(const JobPart& part);
+
+/// The table file the parts make up. Throws std::invalid_argument as shares_in_order() does,
+/// and naming the file for a damaged row or a share with rows missing.
+std::string merge_table_parts(const std::vector<JobPart>& parts);
 
 }  // namespace modjscc::cli

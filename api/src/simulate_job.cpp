@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <sstream>
+#include <stdexcept>
 
 #include "modjscc/api/choices.hpp"
 #include "modjscc/api/text_input.hpp"
@@ -82,6 +83,20 @@ void SimulateRequest::validate() const {
   if (reference) require_finite("reference", *reference);
   require_in_range("runs", runs, 2, 1L << 24);
   require_in_range("horizon", horizon, 1, 100000);
+  if (shard) {
+    const long blocks = simulate::block_count(runs);
+    if (shard->index < 1 || shard->index > shard->count)
+      throw invalid_parameter("shard",
+                              std::to_string(shard->index) + "/" + std::to_string(shard->count),
+                              "K/N with 1 <= K <= N", "is not a share K/N");
+    if (shard->count > blocks)
+      throw invalid_parameter(
+          "shard", std::to_string(shard->index) + "/" + std::to_string(shard->count),
+          "K/N with N <= " + std::to_string(blocks),
+          "leaves shares without runs: the " + std::to_string(runs) + " runs are " +
+              std::to_string(blocks) + " blocks of up to " +
+              std::to_string(simulate::summary_block_runs) + ", so N <= " + std::to_string(blocks));
+  }
 }
 
 ModuloEncoder optimal_encoder(const ControlSetup& setup, const SiModel& si,
@@ -110,6 +125,7 @@ SimulationPlan plan_simulation(const SimulateRequest& request) {
   o.runs = static_cast<int>(request.runs);
   o.horizon = static_cast<int>(request.horizon);
   o.seed = request.seed;
+  o.shard = request.shard.value_or(Shard{});
   o.encoder = request.coefficients.encoder();
   if (!o.encoder && simulate::scheme_traits(o).uses_modulo_code)
     o.encoder = optimal_encoder(plan.setup, plan.si, request.coefficients.representative);
@@ -184,25 +200,42 @@ std::string signature(const SimulationPlan& plan) {
          " seed " + std::to_string(o.seed);
 }
 
-SimulateReport run_simulation(SimulationPlan plan, const SimulationHooks& hooks) {
+namespace {
+
+// Runs `simulate` (simulate_closed_loop or simulate_share) on the plan with the hooks.
+template <class Simulate>
+auto run_plan(SimulationPlan& plan, const SimulationHooks& hooks, Simulate simulate) {
   plan.options.progress = hooks.progress;
   plan.options.checkpoint = hooks.checkpoint;
   plan.options.resume = hooks.resume;
-  simulate::SimulationResult result;
   try {
-    result = simulate::simulate_closed_loop(plan.setup, plan.si, plan.options);
+    auto result = simulate(plan.setup, plan.si, plan.options);
+    plan.options.progress = nullptr;
+    plan.options.checkpoint = nullptr;
+    plan.options.resume.reset();
+    return result;
   } catch (const invalid_parameter& error) {
     // The request was validated: a value refused inside the loop (a variance or a state grown
     // to inf or NaN) is the numerics' limit, not a parameter the user gave.
     throw outside_supported_range("simulate: the closed loop left the numerics' range (" +
                                   std::string(error.what()) + "): outside the supported range");
   }
-  plan.options.progress = nullptr;
-  plan.options.checkpoint = nullptr;
-  plan.options.resume.reset();
+}
+
+}  // namespace
+
+SimulateReport run_simulation(SimulationPlan plan, const SimulationHooks& hooks) {
+  if (!plan.options.shard.whole())
+    throw std::logic_error("run_simulation: the plan is a share; run_simulation_share runs it");
+  simulate::SimulationResult result = run_plan(plan, hooks, simulate::simulate_closed_loop);
   SimulateReport report{std::move(plan), std::move(result)};
   require_finite_report(to_json(report, Detail::full), "simulate");
   return report;
+}
+
+std::vector<simulate::RunSummary> run_simulation_share(SimulationPlan plan,
+                                                       const SimulationHooks& hooks) {
+  return run_plan(plan, hooks, simulate::simulate_share);
 }
 
 Json to_json(const SimulateReport& report, Detail detail) {

@@ -18,9 +18,9 @@ namespace {
 
 constexpr int max_runs = 1 << 24;
 constexpr int max_horizon = 100000;
-// Runs are simulated in blocks of at most 4096 runs whose Jbar_t rows fit in about 128 MB.
-constexpr long block_values = 1L << 24;
-constexpr long max_block_runs = 4096;
+// Runs are simulated in parallel batches within a summary block whose Jbar_t rows fit in about
+// 128 MB.
+constexpr long batch_values = 1L << 24;
 
 // The code the sensor runs: Schemes 1-3 fix it, Schemes 4-5 take the options'.
 SensorCode sensor_code(Scheme scheme, SensorCode code) {
@@ -80,6 +80,18 @@ void validate(const SimulationOptions& options) {
     validate_factor_range("control_weight_range", *options.control_weight_range);
   validate_factor_range("reference_range", options.reference_range);
   require_finite("reference", options.reference);
+  const Shard& shard = options.shard;
+  const std::string share = std::to_string(shard.index) + "/" + std::to_string(shard.count);
+  const long blocks = block_count(options.runs);
+  if (shard.index < 1 || shard.index > shard.count)
+    throw invalid_parameter("shard", share, "K/N with 1 <= K <= N", "is not a share K/N");
+  if (shard.count > blocks)
+    throw invalid_parameter("shard", share,
+                            "K/N with N <= " + std::to_string(blocks) + " (" +
+                                std::to_string(options.runs) + " runs are " +
+                                std::to_string(blocks) + " blocks of up to " +
+                                std::to_string(summary_block_runs) + ")",
+                            "leaves shares without runs");
 }
 
 // Where the Kalman recursion gives the expected cost, what that prediction is; else "".
@@ -123,23 +135,22 @@ void predict(const LoopModel& model, const SdrSchedule& schedule, SimulationResu
       expected_running_cost(model.setup(), gains, schedule.predicted(), schedule.filtered());
 }
 
-// The runs from the accumulator's on, in blocks of runs simulated in parallel and summed in
-// run order, with the callbacks after each block.
+// The share's runs from the accumulator's on, in parallel batches within each summary block,
+// summed in run order, with the callbacks after each batch.
 void simulate_runs(const LoopModel& model, const SdrSchedule& schedule, RunAccumulator& sum) {
   const SimulationOptions& options = model.options();
-  const int horizon = options.horizon, runs = options.runs;
-  const long block =
-      std::clamp<long>(block_values / horizon, 1, std::min<long>(runs, max_block_runs));
-  std::vector<double> rows(static_cast<std::size_t>(block * horizon));
-  std::vector<double> powers(static_cast<std::size_t>(block));
-  std::vector<std::exception_ptr> errors(static_cast<std::size_t>(block));
-  for (long first = sum.runs_done(); first < runs; first += block) {
-    const long count = std::min<long>(block, runs - first);
+  const int horizon = options.horizon;
+  const long batch = std::clamp<long>(batch_values / horizon, 1, summary_block_runs);
+  std::vector<double> rows(static_cast<std::size_t>(batch * horizon));
+  std::vector<double> powers(static_cast<std::size_t>(batch));
+  std::vector<std::exception_ptr> errors(static_cast<std::size_t>(batch));
+  while (sum.runs_done() < sum.share_runs()) {
+    const long first = sum.runs_done();
+    const long count = std::min(batch, sum.runs_left_in_block());
 #pragma omp parallel for schedule(static)
     for (long i = 0; i < count; ++i) {
       try {
-        const auto run = static_cast<std::uint64_t>(first + i);
-        powers[i] = simulate_run(model, schedule, run, &rows[i * horizon]);
+        powers[i] = simulate_run(model, schedule, sum.run_at(first + i), &rows[i * horizon]);
         errors[i] = nullptr;
       } catch (...) {
         errors[i] = std::current_exception();
@@ -150,7 +161,7 @@ void simulate_runs(const LoopModel& model, const SdrSchedule& schedule, RunAccum
       sum.add(&rows[i * horizon], powers[i]);
     }
     if (options.checkpoint) options.checkpoint(sum.checkpoint());
-    if (options.progress) options.progress(first + count, runs);
+    if (options.progress) options.progress(sum.runs_done(), sum.share_runs());
   }
 }
 
@@ -209,7 +220,11 @@ GainRange sensor_gain_range(const ControlSetup& setup, const SiModel& si,
 SimulationResult simulate_closed_loop(const ControlSetup& setup, const SiModel& si,
                                       const SimulationOptions& options) {
   validate(options);
-  RunAccumulator sum(options.runs, options.horizon, options.resume);
+  if (!options.shard.whole())
+    throw invalid_parameter(
+        "shard", std::to_string(options.shard.index) + "/" + std::to_string(options.shard.count),
+        "1/1 (simulate_share runs a share)", "is a share of the job");
+  RunAccumulator sum(options.runs, options.horizon, options.shard, false, options.resume);
   const LoopModel model(setup, si, options);
   const SdrSchedule schedule(model);
   SimulationResult result;
@@ -217,6 +232,42 @@ SimulationResult simulate_closed_loop(const ControlSetup& setup, const SiModel& 
   simulate_runs(model, schedule, sum);
   sum.fill(result);
   return result;
+}
+
+}  // namespace modjscc::simulate
+
+namespace modjscc::simulate {
+
+std::vector<RunSummary> simulate_share(const ControlSetup& setup, const SiModel& si,
+                                       const SimulationOptions& options) {
+  validate(options);
+  RunAccumulator sum(options.runs, options.horizon, options.shard, true, options.resume);
+  const LoopModel model(setup, si, options);
+  const SdrSchedule schedule(model);
+  simulate_runs(model, schedule, sum);
+  return sum.checkpoint().blocks;
+}
+
+SimulationCheckpoint merge_shares(long runs, int horizon, const std::vector<RunSummary>& blocks) {
+  require_in_range("runs", runs, 2, max_runs);
+  require_in_range("horizon", horizon, 1, max_horizon);
+  if (static_cast<long>(blocks.size()) != block_count(runs))
+    throw invalid_parameter("blocks.size", static_cast<double>(blocks.size()),
+                            "{" + std::to_string(block_count(runs)) + "}");
+  SimulationCheckpoint complete;
+  complete.folded = complete.current = empty_summary(horizon);
+  for (std::size_t b = 0; b < blocks.size(); ++b) {
+    const RunSummary& block = blocks[b];
+    if (block.runs != block_runs(runs, static_cast<long>(b)) ||
+        block.mean.size() != static_cast<std::size_t>(horizon) ||
+        block.squares.size() != static_cast<std::size_t>(horizon))
+      throw invalid_parameter("blocks[" + std::to_string(b) + "].runs",
+                              static_cast<double>(block.runs),
+                              "{" + std::to_string(block_runs(runs, static_cast<long>(b))) +
+                                  "} with the job's horizon");
+    complete.folded.append(block);
+  }
+  return complete;
 }
 
 }  // namespace modjscc::simulate

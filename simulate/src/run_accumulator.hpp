@@ -1,8 +1,10 @@
 #pragma once
-// The sum over runs of a closed loop, in run order: Welford's running mean and squared
-// deviations of Jbar_t for every t and the total channel power. Its state is the job's
-// SimulationCheckpoint, so a job continues from one to the same bytes.
+// The sum over runs of a closed loop, or of a shard's share of them: Welford's running mean and
+// squared deviations of Jbar_t for every t and the channel power, in run order within each block
+// of summary_block_runs runs. Its state is the job's SimulationCheckpoint, so a job continues
+// from one to the same bytes.
 
+#include <cstdint>
 #include <optional>
 
 #include "modjscc/simulate/closed_loop.hpp"
@@ -11,18 +13,33 @@ namespace modjscc::simulate {
 
 class RunAccumulator {
  public:
-  // No runs yet, or continuing `resume`: invalid_parameter unless it fits `runs` and `horizon`.
-  RunAccumulator(int runs, int horizon, const std::optional<SimulationCheckpoint>& resume);
+  // The runs of `shard` of a job, their blocks folded (a whole job) or kept apart
+  // (`keep_blocks`, a share); no runs yet, or continuing `resume`: invalid_parameter unless it
+  // fits the job's runs, horizon and shard.
+  RunAccumulator(long runs, int horizon, const Shard& shard, bool keep_blocks,
+                 const std::optional<SimulationCheckpoint>& resume);
 
-  long runs_done() const { return state_.runs_done; }
-  // Adds run runs_done(): its Jbar_t for t = 1..T and its mean channel power.
+  // The runs of the share, and how many of them are summed in.
+  long share_runs() const { return share_runs_; }
+  long runs_done() const { return state_.runs_done(); }
+  // The number of the job's run at `position` in the share (0-based).
+  std::uint64_t run_at(long position) const;
+  // The runs left in the block in progress.
+  long runs_left_in_block() const;
+  // Adds run run_at(runs_done()): its Jbar_t for t = 1..T and its mean channel power.
   void add(const double* costs, double power);
   const SimulationCheckpoint& checkpoint() const { return state_; }
-  // The mean, standard error and channel power over all the runs (runs_done() == runs).
+  // The mean, standard error and channel power over all the runs (the whole job, all done).
   void fill(SimulationResult& result) const;
 
  private:
-  int runs_, horizon_;
+  // The job's block the share's position falls in.
+  long block_at(long position) const;
+
+  long runs_, share_runs_ = 0;
+  int horizon_;
+  Shard shard_;
+  bool keep_blocks_;
   SimulationCheckpoint state_;
 };
 

@@ -11,6 +11,7 @@
 #include "modjscc/api/report.hpp"
 #include "modjscc/api/setting_request.hpp"
 #include "modjscc/api/shortcut_switches.hpp"
+#include "modjscc/api/text_input.hpp"
 #include "modjscc/simulate/closed_loop.hpp"
 
 namespace modjscc::api {
@@ -34,6 +35,9 @@ struct SimulateRequest {
   long runs = 1024;    ///< in [2, 2^24]
   long horizon = 100;  ///< in [1, 100000]
   std::uint64_t seed = 1;
+  /// Simulate only this share of the runs (simulate::SimulationOptions::shard); N at most the
+  /// job's blocks of simulate::summary_block_runs runs
+  std::optional<Shard> shard;
 
   /// Throws missing_parameter (no scheme), invalid_parameter (a bad value) or
   /// conflicting_parameters (an option the scheme does not read, e.g. mse_update for Scheme 4).
@@ -74,7 +78,13 @@ struct SimulationHooks {
   std::optional<simulate::SimulationCheckpoint> resume;
 };
 
+/// Runs a whole job (std::logic_error for a plan with a shard).
 SimulateReport run_simulation(SimulationPlan plan, const SimulationHooks& hooks = {});
+
+/// Runs the plan's share of a job: the summaries of its blocks, in block order, for a merge
+/// (simulate::merge_shares).
+std::vector<simulate::RunSummary> run_simulation_share(SimulationPlan plan,
+                                                       const SimulationHooks& hooks = {});
 
 /// scheme, runs, horizon, cost_mean, cost_stderr, predicted_cost (at t = T; null where there
 /// is no prediction), prediction, channel_power, channel_power_stderr, seed, and alpha, beta,

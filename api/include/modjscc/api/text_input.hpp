@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "modjscc/core/shard.hpp"
 #include "modjscc/simulate/factor_range.hpp"
 
 namespace modjscc::api {
@@ -28,14 +29,8 @@ simulate::FactorRange parse_factor_range(const std::string& field, const std::st
 /// The same checks for a range given as numbers.
 void require_factor_range(const std::string& field, const simulate::FactorRange& range);
 
-/// Share K of N of a job's points (1-based, GNU split's K/N): point i is share K's when
-/// i mod N = K - 1, so neighbouring points (of similar cost) go to different shares.
-struct Shard {
-  long index = 1, count = 1;
-  bool holds(std::size_t point) const {
-    return static_cast<long>(point % static_cast<std::size_t>(count)) == index - 1;
-  }
-};
+/// Share K of N of a job (modjscc::Shard).
+using modjscc::Shard;
 /// "K/N" with 1 <= K <= N <= 100000.
 Shard parse_shard(const std::string& field, const std::string& text);
 

@@ -16,7 +16,9 @@
 
 #include "modjscc/core/control_cost.hpp"
 #include "modjscc/core/encoder.hpp"
+#include "modjscc/core/shard.hpp"
 #include "modjscc/simulate/factor_range.hpp"
+#include "modjscc/simulate/run_summary.hpp"
 
 namespace modjscc::simulate {
 
@@ -122,13 +124,19 @@ struct Shortcuts {
 /// "two-sided", "linear", "modulo", "uncertain" or "tracking".
 std::string to_string(Scheme scheme);
 
-/// The accumulated state after whole blocks of runs: enough to continue a killed job to the
-/// same bytes (runs are summed in run order, so where the job stopped does not matter).
+/// The accumulated state of a job, or of a shard of one, after some runs: enough to continue a
+/// killed job to the same bytes (runs are summed in run order within fixed blocks of
+/// summary_block_runs, so where the job stopped does not matter).
 struct SimulationCheckpoint {
-  long runs_done = 0;                 ///< runs 0 .. runs_done - 1 are summed in
-  std::vector<double> mean, squares;  ///< Welford's running mean and squared deviations per t
-  double power_total = 0;             ///< sum over those runs of their mean channel power
-  double power_squares = 0;           ///< and of its square
+  /// The whole job: its completed blocks, folded in block order (empty for a share).
+  RunSummary folded;
+  /// A share (simulate_share): each of its completed blocks on its own, in block order.
+  std::vector<RunSummary> blocks;
+  /// The block in progress (no runs between blocks).
+  RunSummary current;
+
+  /// The runs summed in, of the job or of the shard's share.
+  long runs_done() const;
 };
 
 /// What to simulate beyond the plant, cost and SI model. Every scheme reads scheme, runs,
@@ -154,9 +162,12 @@ struct SimulationOptions {
   int runs = 1024;      ///< R in [2, 2^24]
   int horizon = 100;    ///< T in [1, 100000]
   std::uint64_t seed = 1;
-  /// Called on the calling thread after each block of runs with (runs done, runs).
+  /// The share of the runs to simulate: blocks b of summary_block_runs runs with b mod N = K - 1
+  /// (simulate_share; simulate_closed_loop runs the whole job).
+  Shard shard;
+  /// Called on the calling thread after each batch of runs with (runs done, runs of the share).
   std::function<void(long, long)> progress;
-  /// Called on the calling thread after each block of runs (e.g. to save it).
+  /// Called on the calling thread after each batch of runs (e.g. to save it).
   std::function<void(const SimulationCheckpoint&)> checkpoint;
   /// Continue from a checkpoint of the same job (invalid_parameter if it does not fit).
   std::optional<SimulationCheckpoint> resume;
@@ -237,5 +248,16 @@ GainRange sensor_gain_range(const ControlSetup& setup, const SiModel& si,
 /// without an encoder, and conflicting_parameters as scheme_traits() does.
 SimulationResult simulate_closed_loop(const ControlSetup& setup, const SiModel& si,
                                       const SimulationOptions& options);
+
+/// The share options.shard of the job's runs: the summary of each of its blocks, in block order,
+/// for merge_shares. Throws as simulate_closed_loop does, and invalid_parameter naming "shard"
+/// when the share holds no runs (N above the job's block_count(runs)).
+std::vector<RunSummary> simulate_share(const ControlSetup& setup, const SiModel& si,
+                                       const SimulationOptions& options);
+
+/// The complete checkpoint of a job of `runs` runs from the summaries of all its blocks, in
+/// block order: resumed from, simulate_closed_loop runs nothing and gives exactly the result one
+/// process gives. Throws invalid_parameter for a block of the wrong size or horizon.
+SimulationCheckpoint merge_shares(long runs, int horizon, const std::vector<RunSummary>& blocks);
 
 }  // namespace modjscc::simulate
