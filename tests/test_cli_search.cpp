@@ -126,7 +126,7 @@ std::string forged(const std::string& part, const std::string& from, const std::
 
 TEST(CliMerge, ShardsMergeToTheUnshardedBytesAndBadPartsAreRefused) {
   const std::string dir = testing::TempDir() + "modjscc_merge_";
-  const std::string grid = "table --snr-db 0:20:5 --px-over-pz-db 0:20:10 --quiet --out ";
+  const std::string grid = "table --snr-db 0:25:5 --px-over-pz-db 0:20:5 --quiet --out ";  // 6x5
   const std::string epoch = "SOURCE_DATE_EPOCH=1700000000";
   ASSERT_EQ(run_cli(grid + dir + "whole.csv", epoch).status, 0);
   std::vector<std::string> parts;
@@ -162,7 +162,7 @@ TEST(CliMerge, ShardsMergeToTheUnshardedBytesAndBadPartsAreRefused) {
   write_text(dir + "old", forged(text, "modjscc 0.1.0", "modjscc 0.0.9"));
   refused({parts[0], parts[1], dir + "old", parts[3]},
           "'" + dir + "old' comes from another version");
-  write_text(dir + "other", forged(text, "--snr-db 0:20:5", "--snr-db 0:20:4"));
+  write_text(dir + "other", forged(text, "--snr-db 0:25:5", "--snr-db 0:25:4"));
   refused({parts[0], parts[1], dir + "other", parts[3]},
           "'" + dir + "other' is a part of another job");
   refused({dir + "whole.csv"}, "is not a part written by table or simulate --shard");
