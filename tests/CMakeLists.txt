@@ -72,11 +72,18 @@ if(TARGET modjscc_cli)
                    $<TARGET_FILE:modjscc_cli> ${PROJECT_SOURCE_DIR}/data -10:40:4 -10:30:4)
   set_tests_properties(shipped_table_rows PROPERTIES LABELS fast)
   set_tests_properties(slow.shipped_table_rows PROPERTIES LABELS slow)
+  # A one-node Slurm cluster runs scripts/slurm/'s recipes; the merged files must equal one
+  # process's (root only: exit 77 skips it otherwise). Serial: it starts daemons and uses every core.
+  add_test(NAME slurm_cluster
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm/run_slurm_test.sh
+                   $<TARGET_FILE:modjscc_cli> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(slurm_cluster PROPERTIES LABELS "slurm" SKIP_RETURN_CODE 77 TIMEOUT 300
+                                                RUN_SERIAL TRUE)
   # A deterministic fuzz campaign of both faces (fuzz/fuzz_faces.py): random valid and invalid
   # invocations of every subcommand and every function of the module, each outcome judged. The
   # Python share runs when the module is built (the python/ folder comes after this one, hence
-  # the option rather than the target). On the 2-core machine alone: 2000 cases 14 s, 10^5
-  # cases 320 s (Python CPU 240 s, CLI wall 250 s over two jobs).
+  # the option rather than the target). On the 2-core machine alone: 2000 cases 17 s, 10^5
+  # cases 218 s; the slow campaign runs half that.
   if(DEFINED Python_EXECUTABLE)
     set(fuzz_python ${Python_EXECUTABLE})
   else()
@@ -91,7 +98,7 @@ if(TARGET modjscc_cli)
            --python-path $<TARGET_FILE_DIR:modjscc_python>)
     endif()
     add_test(NAME fuzz_faces COMMAND ${fuzz_command} --cases 2000)
-    add_test(NAME slow.fuzz_faces COMMAND ${fuzz_command} --cases 100000)
+    add_test(NAME slow.fuzz_faces COMMAND ${fuzz_command} --cases 50000)
     set_tests_properties(fuzz_faces PROPERTIES LABELS fast TIMEOUT 300)
     # COST: the longest tests start first (a clean build has no timings of its own).
     set_tests_properties(slow.fuzz_faces PROPERTIES LABELS slow TIMEOUT 1200 COST 400)

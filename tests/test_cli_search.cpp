@@ -218,6 +218,9 @@ TEST(CliMerge, SimulationSharesMergeToTheUnshardedBytesAndBadPartsAreRefused) {
   refused({p[0], dir + "old", p[2], p[3]}, "'" + dir + "old' comes from another version");
   write_text(dir + "seed", forged(text, "seed 3", "seed 4"));
   refused({p[0], dir + "seed", p[2], p[3]}, "'" + dir + "seed' is a part of another job");
+  // Arguments that would say where the merge writes are not a job's.
+  write_text(dir + "aimed", forged(text, "\"--runs\"", "\"--out\",\"" + dir + "x\",\"--runs\""));
+  refused({p[0], dir + "aimed", p[2], p[3]}, "'" + dir + "aimed' has arguments that are not");
   // A table's part among a simulation's.
   ASSERT_EQ(
       run_cli("table --snr-db 0 --px-over-pz-db 0 --quiet --shard 1/1 --out " + dir + "table_part")

@@ -58,7 +58,10 @@ void record_command_line(const std::vector<std::string>& arguments) {
 }
 
 std::vector<std::string> job_arguments() {
-  const std::vector<std::string>& all = recorded();
+  return without_output_flags(recorded());
+}
+
+std::vector<std::string> without_output_flags(const std::vector<std::string>& all) {
   std::vector<std::string> job;
   for (std::size_t i = 0; i < all.size(); ++i) {
     if (all[i] == "--quiet") continue;

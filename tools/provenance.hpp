@@ -15,6 +15,8 @@ void record_command_line(const std::vector<std::string>& arguments);
 /// progress shows (--out, --shard, --quiet, --progress-interval), so that a file's provenance
 /// is the same wherever it was written and however the job was split.
 std::vector<std::string> job_arguments();
+/// `arguments` without those flags.
+std::vector<std::string> without_output_flags(const std::vector<std::string>& arguments);
 /// "modjscc" and the job's arguments, those with spaces or quotes single-quoted.
 std::string command_line();
 /// "modjscc 0.1.0 (git <revision>) | <command line>".

@@ -205,7 +205,7 @@ void write_merged_simulation(const MergedSimulation& merged, const std::string& 
   CLI::App app;
   add_simulate_command(app, flags);
   record_command_line(merged.arguments);  // the merged file's provenance
-  flags->out = out;                       // after the arguments, which hold no --out
+  flags->out = out;  // the parts' arguments hold no --out (merge_simulation_parts checks)
   std::vector<std::string> arguments(merged.arguments.rbegin(), merged.arguments.rend());
   try {
     app.parse(arguments);  // CLI11 takes them last first; the callback is run_simulate

@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "modjscc/core/invalid_parameter.hpp"
+#include "provenance.hpp"
 #include "summary_text.hpp"
 
 namespace modjscc::cli {
@@ -25,11 +26,17 @@ std::vector<std::string> read_arguments(const JobPart& part) {
   const std::string mark = "arguments ";
   if (part.lines.empty() || part.lines[0].rfind(mark, 0) != 0)
     refuse_part(part.path, "has no arguments line");
+  std::vector<std::string> arguments;
   try {
-    return api::Json::parse(part.lines[0].substr(mark.size())).get<std::vector<std::string>>();
+    arguments = api::Json::parse(part.lines[0].substr(mark.size())).get<std::vector<std::string>>();
   } catch (const std::exception&) {
     refuse_part(part.path, "has a damaged arguments line");
   }
+  // The job only: where the merged output goes is merge's to say.
+  if (arguments.empty() || arguments.front() != "simulate" ||
+      without_output_flags(arguments) != arguments)
+    refuse_part(part.path, "has arguments that are not those of a simulate job");
+  return arguments;
 }
 
 // The summaries of the share's blocks, each checked to be its block of the job.

@@ -968,6 +968,9 @@ def merge_case(rng, index):
         "modjscc table part | " + "x" * rng.randint(0, 40) + "\nchecksum 0\n",
         "modjscc table part | a | b | format csv | shard 2/1 | points 3\nh\nchecksum "
         + "%016x" % rng.getrandbits(64) + "\n",
+        "modjscc simulate part | modjscc 0.1.0 | shard 1/1 | runs 3 | horizon 2 | modulo\n"
+        "arguments [\"simulate\",\"--out\",\"x\"]\nblock 0\nsummary 3 0x1p+0 0x1p+0\n"
+        "checksum " + "%016x" % rng.getrandbits(64) + "\n",
     )
     content = repr(rng.choice(forms)) if rng.random() < 0.8 else repr(
         bytes(rng.getrandbits(8) for _ in range(rng.randint(1, 64))))
