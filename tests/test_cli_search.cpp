@@ -124,6 +124,17 @@ std::string forged(const std::string& part, const std::string& from, const std::
   return body + "checksum " + modjscc::cli::checksum(body) + "\n";
 }
 
+// `merge GIVEN... --out OUT` exits 2 with one line that says `said`.
+void expect_merge_refused(const std::vector<std::string>& given, const std::string& out,
+                          const std::string& said) {
+  std::string args = "merge";
+  for (const std::string& part : given) args += " " + part;
+  const CliRun r = run_cli(args + " --out " + out);
+  EXPECT_EQ(r.status, 2) << args;
+  EXPECT_NE(r.err.find(said), std::string::npos) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+}
+
 TEST(CliMerge, ShardsMergeToTheUnshardedBytesAndBadPartsAreRefused) {
   const std::string dir = testing::TempDir() + "modjscc_merge_";
   const std::string grid = "table --snr-db 0:25:5 --px-over-pz-db 0:20:5 --quiet --out ";  // 6x5
@@ -142,12 +153,7 @@ TEST(CliMerge, ShardsMergeToTheUnshardedBytesAndBadPartsAreRefused) {
   EXPECT_EQ(read_file(dir + "merged.csv"), read_file(dir + "whole.csv"));
 
   auto refused = [&](const std::vector<std::string>& given, const std::string& said) {
-    std::string args = "merge";
-    for (const std::string& part : given) args += " " + part;
-    const CliRun r = run_cli(args + " --out " + dir + "refused.csv");
-    EXPECT_EQ(r.status, 2) << args;
-    EXPECT_NE(r.err.find(said), std::string::npos) << r.err;
-    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    expect_merge_refused(given, dir + "refused.csv", said);
   };
   refused({parts[0], parts[1], parts[3]}, "share 3/4 of the job is missing");
   refused({parts[0], parts[1], parts[2], parts[3], parts[1]},
@@ -197,12 +203,7 @@ TEST(CliMerge, SimulationSharesMergeToTheUnshardedBytesAndBadPartsAreRefused) {
   }
 
   auto refused = [&](const std::vector<std::string>& given, const std::string& said) {
-    std::string args = "merge";
-    for (const std::string& part : given) args += " " + part;
-    const CliRun r = run_cli(args + " --out " + dir + "refused.csv");
-    EXPECT_EQ(r.status, 2) << args;
-    EXPECT_NE(r.err.find(said), std::string::npos) << r.err;
-    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    expect_merge_refused(given, dir + "refused.csv", said);
   };
   const std::vector<std::string> p = {dir + "p1", dir + "p2", dir + "p3", dir + "p4"};
   refused({p[0], p[1], p[3]}, "share 3/4 of the job is missing");
