@@ -81,16 +81,22 @@ void run_simulate(const SimulateFlags& flags) {
   hooks.progress = [&](long done, long) { progress.advance_to(static_cast<std::size_t>(done)); };
 
   std::string text;
-  if (flags.request.shard) {
-    const std::vector<simulate::RunSummary> blocks = api::run_simulation_share(plan, hooks);
-    progress.finish();
-    text = simulation_part_text(job_arguments(), api::signature(plan), options.runs,
-                                options.horizon, options.shard, blocks);
-  } else {
-    const api::SimulateReport report = api::run_simulation(plan, hooks);
-    progress.finish();
-    text = flags.json ? api::to_json(report).dump() + "\n" : csv_text(report);
+  try {
+    if (flags.request.shard) {
+      const std::vector<simulate::RunSummary> blocks = api::run_simulation_share(plan, hooks);
+      text = simulation_part_text(job_arguments(), api::signature(plan), options.runs,
+                                  options.horizon, options.shard, blocks);
+    } else {
+      const api::SimulateReport report = api::run_simulation(plan, hooks);
+      text = flags.json ? api::to_json(report).dump() + "\n" : csv_text(report);
+    }
+  } catch (const std::domain_error&) {
+    // Outside the supported range (a cost that overflows): a rerun fails the same way, so the
+    // journal has nothing to resume. Other failures keep it.
+    if (journal) journal->remove();
+    throw;
   }
+  progress.finish();
   if (flags.out.empty()) {
     write_stdout(text);
   } else {

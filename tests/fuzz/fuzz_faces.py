@@ -2295,6 +2295,11 @@ REGRESSIONS = (
      "simulate", r"^OutsideSupportedRange"),
     ("python", "modjscc.simulate('uncertain', lambda_=1000, alpha=0, beta=1, delta=2, runs=2, "
      "horizon=30)", "error", "simulate", r"^OutsideSupportedRange"),
+    # A simulation refused at its end (a cost grown to inf) left its journal x.csv.partial
+    # behind, which no rerun could use (seed 1, case 34100).
+    ("cli", ["simulate", "--scheme", "linear", "--lambda", "1000", "--runs", "167",
+             "--horizon", "49", "--out=x.csv"], "error", "",
+     r"is not finite at this setting: outside the supported range"),
     # Python: generic pybind11 errors, OverflowError and RuntimeError for huge ints, NaN and inf
     # from the linear codecs, from_db/to_db, internal names in messages.
     ("python", "modjscc.ModuloSensor('a', 1, 2)", "error", "ModuloSensor.encode",
