@@ -6,6 +6,8 @@
 
 #include <string>
 
+#include "modjscc/core/piecewise_affine.hpp"
+#include "modjscc/quadrature/piecewise_sdr.hpp"
 #include "modjscc/quadrature/sdr.hpp"
 
 namespace {
@@ -44,6 +46,25 @@ void arguments(benchmark::internal::Benchmark* b) {
 }
 
 BENCHMARK(BM_Sdr)->Apply(arguments);
+
+// The same encoders as piecewise-affine maps (sdr_piecewise), two threads: the general
+// engine's cost against the modulo engine's. Args: SNR dB, 1/(P_Z/P_X), encoder.
+void BM_SdrPiecewise(benchmark::State& state) {
+  const double pz = 1.0 / static_cast<double>(state.range(1));
+  const ModuloEncoder encoder =
+      state.range(2) == 0 ? ModuloEncoder(0.0, 1.6, 2.2) : ModuloEncoder(0.75, -1.18, 3.2);
+  const auto map = modjscc::PiecewiseAffineEncoder::from_modulo(encoder);
+  omp_set_num_threads(2);
+  const Setting setting = Setting::from_snr_db(1.0, pz, static_cast<double>(state.range(0)));
+  for (auto _ : state) {
+    auto result = modjscc::quadrature::sdr_piecewise(map, setting);
+    benchmark::DoNotOptimize(result);
+  }
+  state.SetLabel("sdr=" + std::to_string(modjscc::quadrature::sdr_piecewise(map, setting).sdr));
+}
+BENCHMARK(BM_SdrPiecewise)
+    ->ArgsProduct({{0, 20, 40}, {9, 1}, {0, 1}})
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

@@ -29,7 +29,8 @@ set(tools ${PROJECT_SOURCE_DIR}/tools)
 modjscc_add_fuzzer(fuzz_row_journal fuzz_row_journal.cpp ${tools}/row_journal.cpp
                    ${tools}/output_files.cpp)
 modjscc_add_fuzzer(fuzz_simulation_journal fuzz_simulation_journal.cpp
-                   ${tools}/simulation_journal.cpp ${tools}/output_files.cpp)
+                   ${tools}/simulation_journal.cpp ${tools}/summary_text.cpp
+                   ${tools}/output_files.cpp)
 foreach(name fuzz_row_journal fuzz_simulation_journal)
   target_include_directories(${name} PRIVATE ${tools})
 endforeach()

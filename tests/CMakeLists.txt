@@ -44,6 +44,7 @@ modjscc_add_test_pair(test_optimize)
 modjscc_add_test_pair(test_coefficient_table)
 modjscc_add_test_pair(test_steady_state)
 modjscc_add_test_pair(test_closed_loop)
+modjscc_add_test_pair(test_piecewise_affine)
 
 # The command-line tool, run as a user would (only when it is built).
 if(TARGET modjscc_cli)

@@ -4,6 +4,7 @@
 #include <limits>
 #include <string>
 
+#include "mixture_sum.hpp"
 #include "modjscc/core/invalid_parameter.hpp"
 #include "modjscc/core/normal.hpp"
 
@@ -15,29 +16,6 @@ constexpr double log_2 = 0.69314718055994530942;
 // Cells whose mass is provably below e^-50 of the largest one are not summed.
 constexpr double negligible_log_ratio = 50.0;
 constexpr long max_cells = 200000;
-
-// Running log-domain sums of the mixture: total mass, first and second moments relative to a
-// fixed pivot (keeps the variance free of cancellation).
-struct MixtureSum {
-  double log_max = -std::numeric_limits<double>::infinity();
-  double mass = 0, first = 0, second = 0;  // scaled by exp(-log_max)
-  double pivot = 0;
-
-  void add(double log_mass, double mean, double variance) {
-    if (log_mass > log_max) {
-      const double rescale = std::exp(log_max - log_mass);
-      mass *= rescale;
-      first *= rescale;
-      second *= rescale;
-      log_max = log_mass;
-    }
-    const double weight = std::exp(log_mass - log_max);
-    const double offset = mean - pivot;
-    mass += weight;
-    first += weight * offset;
-    second += weight * (variance + offset * offset);
-  }
-};
 
 }  // namespace
 
@@ -74,7 +52,7 @@ PosteriorMoments ModuloPosterior::moments(const DecoderSetting& setting, double 
   // unseen cell's joint mass is at most its prior mass times the channel density's maximum
   // 1/sqrt(2 pi sigma^2): in these units, its prior mass times sqrt(s^2 / sigma^2).
   const double channel_bound = 0.5 * std::log(predictive_variance / noise_variance);
-  MixtureSum sum;
+  detail::MixtureSum sum;
   sum.pivot = mu_y;
   int cells = 0;
   auto add_interval = [&](double lower, double upper, double cell_offset) {

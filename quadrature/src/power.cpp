@@ -8,16 +8,31 @@
 
 namespace modjscc::quadrature {
 
+namespace {
+
+// E[(offset + slope Xn)^2; lower <= Xn < upper] = P ((offset + slope mu)^2 + slope^2 var), with
+// the truncated moments mu, var: non-negative, no cancellation.
+double piece_power(double lower, double upper, double offset, double slope) {
+  const auto moments = normal::truncated_moments(lower, upper);
+  const double mean_output = offset + slope * moments.mean;
+  return std::exp(moments.log_mass) *
+         (mean_output * mean_output + slope * slope * moments.variance);
+}
+
+}  // namespace
+
 double encoder_power(const ModuloEncoder& encoder) {
   constexpr double support = 12.0;
-  const double beta = encoder.beta();
   double power = 0.0;
-  for (const Cell& cell : encoder.cells_covering(-support, support)) {
-    const auto moments = normal::truncated_moments(cell.lower, cell.upper);
-    const double mean_output = cell.offset + beta * moments.mean;
-    power +=
-        std::exp(moments.log_mass) * (mean_output * mean_output + beta * beta * moments.variance);
-  }
+  for (const Cell& cell : encoder.cells_covering(-support, support))
+    power += piece_power(cell.lower, cell.upper, cell.offset, encoder.beta());
+  return power;
+}
+
+double encoder_power(const PiecewiseAffineEncoder& encoder) {
+  double power = 0.0;
+  for (const AffinePiece& piece : encoder.pieces())
+    power += piece_power(piece.lower, piece.upper, piece.offset, piece.slope);
   return power;
 }
 

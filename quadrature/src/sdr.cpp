@@ -13,6 +13,7 @@
 #include "modjscc/core/normal.hpp"
 #include "modjscc/quadrature/adaptive.hpp"
 #include "modjscc/quadrature/gauss_rules.hpp"
+#include "sdr_result.hpp"
 
 // How the distortion is integrated
 // --------------------------------
@@ -275,9 +276,7 @@ double integrate_fixed(const DistortionIntegrand& integrand, const std::vector<d
 
 SdrResult sdr_modulo(const ModuloEncoder& encoder, const Setting& setting,
                      const SdrOptions& options) {
-  if (!(options.relative_tolerance >= 1e-13 && options.relative_tolerance < 1.0))
-    throw invalid_parameter("relative_tolerance", options.relative_tolerance, "[1e-13, 1)");
-  if (options.max_panels < 1) throw invalid_parameter("max_panels", options.max_panels, "[1, inf)");
+  detail::validate(options);
   const double s2 = setting.si_noise_ratio(), sigma2 = 1.0 / setting.snr();
   // The panel estimates (|K21 - G10| for Gauss-Kronrod, the squared halving difference for the
   // trapezoidal rules) are heuristics that can fall short of the true error by a small factor:
@@ -328,18 +327,7 @@ SdrResult sdr_modulo(const ModuloEncoder& encoder, const Setting& setting,
         "supported range; a wider delta or stronger SI is within it");
   r.value *= 2;
   r.error *= 2 * safety;
-  SdrResult result;
-  result.distortion = r.value;
-  result.sdr = 1.0 / r.value;
-  result.relative_error_estimate = r.error / r.value;
-  result.error_estimate = result.sdr * result.relative_error_estimate;
-  result.evaluations = r.evaluations;
-  result.panels = r.panels;
-  result.status = !r.converged ? SdrStatus::max_panels
-                  : result.relative_error_estimate > options.relative_tolerance
-                      ? SdrStatus::tolerance_not_met
-                      : SdrStatus::converged;
-  return result;
+  return detail::sdr_result(r, options.relative_tolerance);
 }
 
 }  // namespace modjscc::quadrature

@@ -3,6 +3,7 @@
 /// The exact transmit power E[A^2] of a modulo encoder on a standard normal source.
 
 #include "modjscc/core/encoder.hpp"
+#include "modjscc/core/piecewise_affine.hpp"
 
 namespace modjscc::quadrature {
 
@@ -11,6 +12,8 @@ namespace modjscc::quadrature {
 /// truncated moments mu_k, var_k (a sum of non-negative terms: no cancellation). Cells beyond
 /// |x| = 12 carry less than 1e-32 of the mass and are left out.
 double encoder_power(const ModuloEncoder& encoder);
+/// The same for a piecewise-affine encoder: every piece summed, in closed form.
+double encoder_power(const PiecewiseAffineEncoder& encoder);
 
 /// `encoder` scaled to E[A^2] = 1, never above: a scaling by 1/sqrt(E[A^2]) can land an ulp
 /// above 1, and is then repeated on what the closed form gives. Throws invalid_parameter for an
