@@ -5,6 +5,7 @@
 #include <cmath>
 #include <vector>
 
+#include "fixed_rule.hpp"
 #include "modjscc/core/invalid_parameter.hpp"
 #include "modjscc/quadrature/adaptive.hpp"
 #include "piece_mixture.hpp"
@@ -18,7 +19,7 @@
 // h(b, y) = p(b, y) Var[X | b, y] is exact and non-negative (the law of total variance, summed
 // about the heaviest component: no cancellation). D is its integral over b (inner) and y
 // (outer), both globally adaptive G10/K21:
-//  * inner (b, y fixed): the pieces within 10 sd of mu_y (the others carry e^-50 of the mass)
+//  * inner (b, y fixed): the pieces within 8 sd of mu_y (the others carry e^-32 of the mass)
 //    map their x-ranges onto b-ranges c_j + s_j x, widened by 12 channel sd; breakpoints at
 //    those ends, at the images of the piece ends (where the posterior switches pieces), at the
 //    image of mu_y, and panels no wider than six predictive sd.
@@ -26,12 +27,14 @@
 //    end and panels no wider than three sd of Y, evaluated in parallel and summed in order.
 // Denser breakpoints (3 and 10 transition widths either side of each switch, as sdr_modulo
 // places them) changed no result beyond 1e-12 in the tests and cost twice the time. A rough
-// pass finds the scale of D for the inner integrals' absolute tolerances.
+// pass (a fixed rule, loose inner integrals) finds the scale of D for the inner integrals'
+// absolute tolerances. An odd map (f(-x) = -f(x): mirrored pieces) gives h(-b, -y) = h(b, y),
+// and then y >= 0 is integrated and doubled.
 
 namespace modjscc::quadrature {
 namespace {
 
-constexpr double piece_reach = 10.0;    // pieces within 10 sd of mu_y enter the posterior
+constexpr double piece_reach = 8.0;     // pieces within 8 sd of mu_y enter the posterior
 constexpr double channel_reach = 12.0;  // b within 12 channel sd of a piece's image
 constexpr double source_reach = 12.0;   // y within 12 sd of 0
 constexpr int inner_max_panels = 4000;
@@ -46,7 +49,11 @@ class PiecewiseDistortion {
         s2_(s2),
         sigma2_(sigma2),
         v_y_(s2 / (1 + s2)),
-        sd_y_(std::sqrt(s2 / (1 + s2))) {}
+        sd_y_(std::sqrt(s2 / (1 + s2))),
+        odd_(is_odd(encoder)) {}
+
+  /// Whether only y >= 0 is integrated (and doubled).
+  bool odd() const { return odd_; }
 
   void set_inner_tolerance(double relative, double absolute) {
     inner_.relative_tolerance = relative;
@@ -56,14 +63,17 @@ class PiecewiseDistortion {
 
   double y_reach() const { return source_reach * std::sqrt(1 + s2_); }
 
-  /// The outer breakpoints: the ends of the y-range, where mu_y crosses a piece end (with
-  /// points 3 and 10 transition widths either side), and panels no wider than sd(Y).
+  /// The outer breakpoints: the ends of the y-range (from 0 for an odd map), where mu_y
+  /// crosses a piece end, and panels no wider than three sd of Y.
   std::vector<double> y_breakpoints() const {
-    const double reach = y_reach();
-    std::vector<double> points{-reach, reach};
+    const double reach = y_reach(), from = odd_ ? 0.0 : -reach;
+    std::vector<double> points{from, reach};
     for (std::size_t j = 1; j < pieces_.size(); ++j) points.push_back((1 + s2_) * pieces_[j].lower);
-    split(-reach, reach, 3 * std::sqrt(1 + s2_), points);
-    return clipped(points, -reach, reach);
+    split(from, reach, 3 * std::sqrt(1 + s2_), points);
+    points = clipped(points, from, reach);
+    std::sort(points.begin(), points.end());
+    points.erase(std::unique(points.begin(), points.end()), points.end());
+    return points;
   }
 
   /// The inner integral over b at y, times the density of y: a Sample of D's integrand in y.
@@ -96,6 +106,17 @@ class PiecewiseDistortion {
   bool over_budget() const { return static_cast<double>(work_.load()) > max_work; }
 
  private:
+  // Mirrored pieces, bit for bit: f(-x) = -f(x).
+  static bool is_odd(const PiecewiseAffineEncoder& encoder) {
+    const std::vector<AffinePiece>& p = encoder.pieces();
+    for (std::size_t j = 0, k = p.size() - 1; j <= k; ++j, --k) {
+      if (p[j].lower != -p[k].upper || p[j].offset != -p[k].offset || p[j].slope != p[k].slope)
+        return false;
+      if (k == 0) break;
+    }
+    return true;
+  }
+
   // The pieces [first, last) that meet mu_y +- piece_reach sd_y.
   std::pair<std::size_t, std::size_t> pieces_near(double mu_y) const {
     const double lower = mu_y - piece_reach * sd_y_, upper = mu_y + piece_reach * sd_y_;
@@ -140,6 +161,7 @@ class PiecewiseDistortion {
 
   const std::vector<AffinePiece>& pieces_;
   double s2_, sigma2_, v_y_, sd_y_;
+  bool odd_;
   AdaptiveOptions inner_;
   mutable std::atomic<long> work_{0};
 };
@@ -154,23 +176,24 @@ SdrResult sdr_piecewise(const PiecewiseAffineEncoder& encoder, const Setting& se
   const double target = options.relative_tolerance / safety;
   PiecewiseDistortion integrand(encoder, s2, sigma2);
   const std::vector<double> breakpoints = integrand.y_breakpoints();
-  const double length = 2 * integrand.y_reach();
+  const double length = breakpoints.back() - breakpoints.front();
   AdaptiveOptions outer;
   outer.max_panels = options.max_panels;
   outer.parallel = options.parallel;
-  // The SI alone reaches Var[X | Y] = v_y, so D <= v_y. A rough pass (1e-3) from that bound
-  // finds the scale of D, which sets the absolute tolerance of the inner integrals.
+  // The SI alone reaches Var[X | Y] = v_y, so D <= v_y. A rough pass (a fixed rule on the first
+  // panels, inner integrals to 1e-3 of that bound) finds the scale of D, which sets the absolute
+  // tolerance of the inner integrals.
   double scale = s2 / (1 + s2);
-  constexpr double rough = 1e-3;
-  integrand.set_inner_tolerance(0.1 * rough, 0.1 * rough * scale / length);
-  outer.relative_tolerance = rough;
-  AdaptiveResult r = integrate_adaptive(integrand, breakpoints, outer);
+  integrand.set_inner_tolerance(1e-3, 1e-3 * scale / length);
+  const double rough = detail::integrate_fixed(integrand, breakpoints, options.parallel);
+  if (rough > 0) scale = std::min(scale, rough);
   outer.relative_tolerance = 0.9 * target;
+  AdaptiveResult r;
   for (int attempt = 0; attempt < 2; ++attempt) {
-    scale = std::min(scale, r.value > 0 ? r.value : scale);
     integrand.set_inner_tolerance(0.3 * target, 0.3 * target * scale / length);
     r = integrate_adaptive(integrand, breakpoints, outer);
-    if (scale <= 4 * r.value) break;
+    if (r.converged || scale <= 4 * r.value) break;
+    scale = r.value;
   }
   if (integrand.over_budget())
     throw outside_supported_range(
@@ -178,7 +201,9 @@ SdrResult sdr_piecewise(const PiecewiseAffineEncoder& encoder, const Setting& se
         " pieces) at P_Z/P_X = " + format_number(s2) + " and SNR = " + format_number(1 / sigma2) +
         " needs more than " + format_number(max_work) +
         " component evaluations: outside supported range");
-  r.error *= safety;
+  const double halves = integrand.odd() ? 2.0 : 1.0;
+  r.value *= halves;
+  r.error *= halves * safety;
   return detail::sdr_result(r, options.relative_tolerance);
 }
 

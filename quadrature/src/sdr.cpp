@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "cell_confusion.hpp"
+#include "fixed_rule.hpp"
 #include "modjscc/core/invalid_parameter.hpp"
 #include "modjscc/core/normal.hpp"
 #include "modjscc/quadrature/adaptive.hpp"
@@ -251,27 +252,6 @@ class DistortionIntegrand {
   mutable std::atomic<std::size_t> work_{0};
 };
 
-// sum over panels of an 8-point Gauss-Legendre rule, nodes evaluated in parallel and summed
-// in a fixed order.
-double integrate_fixed(const DistortionIntegrand& integrand, const std::vector<double>& points,
-                       bool parallel) {
-  const GaussRule& rule = gauss_legendre(8);
-  const std::size_t per_panel = rule.nodes.size(), panels = points.size() - 1;
-  std::vector<double> values(panels * per_panel);
-  const auto total = static_cast<long>(values.size());
-#pragma omp parallel for schedule(dynamic, 4) if (parallel && total > 16)
-  for (long k = 0; k < total; ++k) {
-    const auto panel = static_cast<std::size_t>(k) / per_panel;
-    const auto node = static_cast<std::size_t>(k) % per_panel;
-    const double half = 0.5 * (points[panel + 1] - points[panel]);
-    values[k] = rule.weights[node] * half *
-                integrand(points[panel] + half * (1.0 + rule.nodes[node])).value;
-  }
-  double sum = 0;
-  for (double v : values) sum += v;
-  return sum;
-}
-
 }  // namespace
 
 SdrResult sdr_modulo(const ModuloEncoder& encoder, const Setting& setting,
@@ -304,7 +284,7 @@ SdrResult sdr_modulo(const ModuloEncoder& encoder, const Setting& setting,
   // 8-point Gauss rule on each coarse panel; it only sets the absolute scale of the inner
   // tolerances, so a few percent is plenty.
   integrand.set_bound_only();
-  double scale = 2 * integrate_fixed(integrand, positive_half(false), options.parallel);
+  double scale = 2 * detail::integrate_fixed(integrand, positive_half(false), options.parallel);
   // Pass 2: inner errors may add up to 0.3 of the target over the whole e-range. The bound
   // may overstate the distortion; if that leaves the inner errors too large, pass 2 runs again
   // on the scale it found.
