@@ -13,10 +13,6 @@ namespace {
 
 const std::string mark = "modjscc ", kind_end = " part | ";
 
-std::string share_name(const api::Shard& shard) {
-  return std::to_string(shard.index) + "/" + std::to_string(shard.count);
-}
-
 }  // namespace
 
 void refuse_part(const std::string& path, const std::string& why) {
@@ -25,8 +21,8 @@ void refuse_part(const std::string& path, const std::string& why) {
 
 std::string job_part_text(const std::string& kind, const std::string& job, const api::Shard& shard,
                           const std::string& lines) {
-  const std::string text = mark + kind + kind_end + version_line() + " | shard " +
-                           share_name(shard) + " | " + job + "\n" + lines;
+  const std::string text = mark + kind + kind_end + version_line() + " | shard " + shard.name() +
+                           " | " + job + "\n" + lines;
   return text + "checksum " + checksum(text) + "\n";
 }
 
@@ -76,13 +72,13 @@ std::vector<const JobPart*> shares_in_order(const std::vector<JobPart>& parts) {
     if (part.kind != first.kind || part.job != first.job || part.shard.count != first.shard.count)
       refuse_part(part.path, "is a part of another job than '" + first.path + "'");
     if (!shares.emplace(part.shard.index, &part).second)
-      refuse_part(part.path, "repeats share " + share_name(part.shard) + " of '" +
+      refuse_part(part.path, "repeats share " + part.shard.name() + " of '" +
                                  shares[part.shard.index]->path + "'");
   }
   std::vector<const JobPart*> ordered;
   for (long k = 1; k <= first.shard.count; ++k) {
     if (!shares.count(k))
-      throw std::invalid_argument("merge: share " + share_name({k, first.shard.count}) +
+      throw std::invalid_argument("merge: share " + api::Shard{k, first.shard.count}.name() +
                                   " of the job is missing");
     ordered.push_back(shares[k]);
   }

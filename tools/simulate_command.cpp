@@ -62,20 +62,13 @@ void run_simulate(const SimulateFlags& flags) {
           api::signature(plan) + "): merge them with the version that wrote them");
     hooks.resume = flags.complete;
   } else if (!journal_path(flags.out).empty()) {
-    const std::string share = flags.request.shard
-                                  ? " | shard " + std::to_string(options.shard.index) + "/" +
-                                        std::to_string(options.shard.count)
-                                  : "";
+    const std::string share = flags.request.shard ? " | shard " + options.shard.name() : "";
     journal.emplace(journal_path(flags.out), "modjscc simulate journal | " + version_line() +
                                                  " | " + api::signature(plan) + share);
     hooks.resume = journal->load(options.horizon);
     hooks.checkpoint = [&](const simulate::SimulationCheckpoint& state) { journal->save(state); };
   }
-  long share_runs = 0;
-  for (long b = options.shard.index - 1; b < simulate::block_count(options.runs);
-       b += options.shard.count)
-    share_runs += simulate::block_runs(options.runs, b);
-  Progress progress(static_cast<std::size_t>(share_runs),
+  Progress progress(static_cast<std::size_t>(simulate::share_runs(options.runs, options.shard)),
                     hooks.resume ? static_cast<std::size_t>(hooks.resume->runs_done()) : 0,
                     flags.complete ? ProgressOptions{true} : flags.progress, "simulate", "runs");
   hooks.progress = [&](long done, long) { progress.advance_to(static_cast<std::size_t>(done)); };

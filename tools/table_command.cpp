@@ -56,9 +56,7 @@ void run_table(const TableFlags& flags) {
                               flags.px_over_pz_db + " --representative " +
                               to_string(flags.representative) + " --format " +
                               api::choice_name(flags.format);
-  const std::string share = flags.shard ? " | shard " + std::to_string(flags.shard->index) + "/" +
-                                              std::to_string(flags.shard->count)
-                                        : "";
+  const std::string share = flags.shard ? " | shard " + flags.shard->name() : "";
   const std::string signature =
       "modjscc table journal | " + version_line() + " | " + command + share;
   const std::string provenance =

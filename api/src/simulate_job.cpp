@@ -83,20 +83,7 @@ void SimulateRequest::validate() const {
   if (reference) require_finite("reference", *reference);
   require_in_range("runs", runs, 2, 1L << 24);
   require_in_range("horizon", horizon, 1, 100000);
-  if (shard) {
-    const long blocks = simulate::block_count(runs);
-    if (shard->index < 1 || shard->index > shard->count)
-      throw invalid_parameter("shard",
-                              std::to_string(shard->index) + "/" + std::to_string(shard->count),
-                              "K/N with 1 <= K <= N", "is not a share K/N");
-    if (shard->count > blocks)
-      throw invalid_parameter(
-          "shard", std::to_string(shard->index) + "/" + std::to_string(shard->count),
-          "K/N with N <= " + std::to_string(blocks),
-          "leaves shares without runs: the " + std::to_string(runs) + " runs are " +
-              std::to_string(blocks) + " blocks of up to " +
-              std::to_string(simulate::summary_block_runs) + ", so N <= " + std::to_string(blocks));
-  }
+  if (shard) simulate::check_shard(*shard, runs);
 }
 
 ModuloEncoder optimal_encoder(const ControlSetup& setup, const SiModel& si,

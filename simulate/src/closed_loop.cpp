@@ -80,18 +80,7 @@ void validate(const SimulationOptions& options) {
     validate_factor_range("control_weight_range", *options.control_weight_range);
   validate_factor_range("reference_range", options.reference_range);
   require_finite("reference", options.reference);
-  const Shard& shard = options.shard;
-  const std::string share = std::to_string(shard.index) + "/" + std::to_string(shard.count);
-  const long blocks = block_count(options.runs);
-  if (shard.index < 1 || shard.index > shard.count)
-    throw invalid_parameter("shard", share, "K/N with 1 <= K <= N", "is not a share K/N");
-  if (shard.count > blocks)
-    throw invalid_parameter("shard", share,
-                            "K/N with N <= " + std::to_string(blocks) + " (" +
-                                std::to_string(options.runs) + " runs are " +
-                                std::to_string(blocks) + " blocks of up to " +
-                                std::to_string(summary_block_runs) + ")",
-                            "leaves shares without runs");
+  check_shard(options.shard, options.runs);
 }
 
 // Where the Kalman recursion gives the expected cost, what that prediction is; else "".
@@ -221,9 +210,8 @@ SimulationResult simulate_closed_loop(const ControlSetup& setup, const SiModel& 
                                       const SimulationOptions& options) {
   validate(options);
   if (!options.shard.whole())
-    throw invalid_parameter(
-        "shard", std::to_string(options.shard.index) + "/" + std::to_string(options.shard.count),
-        "1/1 (simulate_share runs a share)", "is a share of the job");
+    throw invalid_parameter("shard", options.shard.name(), "1/1 (simulate_share runs a share)",
+                            "is a share of the job");
   RunAccumulator sum(options.runs, options.horizon, options.shard, false, options.resume);
   const LoopModel model(setup, si, options);
   const SdrSchedule schedule(model);

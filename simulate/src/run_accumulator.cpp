@@ -23,9 +23,11 @@ long SimulationCheckpoint::runs_done() const {
 
 RunAccumulator::RunAccumulator(long runs, int horizon, const Shard& shard, bool keep_blocks,
                                const std::optional<SimulationCheckpoint>& resume)
-    : runs_(runs), horizon_(horizon), shard_(shard), keep_blocks_(keep_blocks) {
-  for (long block = shard.index - 1; block < block_count(runs); block += shard.count)
-    share_runs_ += block_runs(runs, block);
+    : runs_(runs),
+      share_runs_(simulate::share_runs(runs, shard)),
+      horizon_(horizon),
+      shard_(shard),
+      keep_blocks_(keep_blocks) {
   if (!resume) {
     state_.folded = state_.current = empty_summary(horizon);
     return;

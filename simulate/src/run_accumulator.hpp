@@ -36,7 +36,7 @@ class RunAccumulator {
   // The job's block the share's position falls in.
   long block_at(long position) const;
 
-  long runs_, share_runs_ = 0;
+  long runs_, share_runs_;
   int horizon_;
   Shard shard_;
   bool keep_blocks_;

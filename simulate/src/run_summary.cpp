@@ -1,6 +1,9 @@
 #include "modjscc/simulate/run_summary.hpp"
 
 #include <algorithm>
+#include <string>
+
+#include "modjscc/core/invalid_parameter.hpp"
 
 namespace modjscc::simulate {
 
@@ -47,6 +50,25 @@ long block_runs(long runs, long block) {
 
 long block_count(long runs) {
   return (runs + summary_block_runs - 1) / summary_block_runs;
+}
+
+long share_runs(long runs, const Shard& shard) {
+  long total = 0;
+  for (long block = shard.index - 1; block < block_count(runs); block += shard.count)
+    total += block_runs(runs, block);
+  return total;
+}
+
+void check_shard(const Shard& shard, long runs) {
+  const long blocks = block_count(runs);
+  if (shard.index < 1 || shard.index > shard.count)
+    throw invalid_parameter("shard", shard.name(), "K/N with 1 <= K <= N", "is not a share K/N");
+  if (shard.count > blocks)
+    throw invalid_parameter("shard", shard.name(), "K/N with N <= " + std::to_string(blocks),
+                            "leaves shares without runs: the " + std::to_string(runs) +
+                                " runs are " + std::to_string(blocks) + " blocks of up to " +
+                                std::to_string(summary_block_runs) +
+                                ", so N <= " + std::to_string(blocks));
 }
 
 }  // namespace modjscc::simulate

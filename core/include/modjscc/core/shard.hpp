@@ -3,6 +3,7 @@
 /// Share K of N of a job (1-based, GNU split's K/N), for jobs split over machines.
 
 #include <cstddef>
+#include <string>
 
 namespace modjscc {
 
@@ -14,6 +15,8 @@ struct Shard {
     return static_cast<long>(item % static_cast<std::size_t>(count)) == index - 1;
   }
   bool whole() const { return count == 1; }
+  /// "K/N", as the flag takes it.
+  std::string name() const { return std::to_string(index) + "/" + std::to_string(count); }
 };
 
 }  // namespace modjscc

@@ -5,6 +5,8 @@
 
 #include <vector>
 
+#include "modjscc/core/shard.hpp"
+
 namespace modjscc::simulate {
 
 /// Runs are summed in blocks of this many (run b * block_runs is the first of block b; the
@@ -34,5 +36,10 @@ RunSummary empty_summary(int horizon);
 long block_runs(long runs, long block);
 /// The number of blocks of a job of `runs` runs.
 long block_count(long runs);
+/// The runs of `shard`'s blocks (block b is share b mod N + 1's).
+long share_runs(long runs, const Shard& shard);
+/// Throws invalid_parameter naming "shard" unless 1 <= K <= N and N is at most the job's
+/// blocks (no share without runs).
+void check_shard(const Shard& shard, long runs);
 
 }  // namespace modjscc::simulate
