@@ -232,6 +232,11 @@ TEST(CliMerge, SimulationSharesMergeToTheUnshardedBytesAndBadPartsAreRefused) {
   const CliRun no_out = run_cli(job + " --shard 1/4");
   EXPECT_EQ(no_out.status, 2);
   EXPECT_NE(no_out.err.find("--out is required with --shard"), std::string::npos) << no_out.err;
+  for (const char* value : {"5/4", "0/4", "1/0", "nan/4", "1/inf", "''", "3"}) {
+    const CliRun bad = run_cli(job + " --out " + dir + "x --shard " + value);
+    EXPECT_EQ(bad.status, 2) << value;
+    EXPECT_NE(bad.err.find("--shard"), std::string::npos) << bad.err;
+  }
   const CliRun too_many = run_cli(job + " --shard 1/5 --out " + dir + "x");
   EXPECT_EQ(too_many.status, 2);
   EXPECT_NE(too_many.err.find("--shard"), std::string::npos) << too_many.err;
