@@ -7,6 +7,7 @@
 #include <string>
 
 #include "modjscc/optimize/encoder_search.hpp"
+#include "modjscc/optimize/scalar_mapping.hpp"
 #include "modjscc/optimize/steady_state.hpp"
 
 namespace {
@@ -60,6 +61,28 @@ BENCHMARK(BM_Fig3Bounds)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime()
     ->Iterations(1);
+
+// `modjscc ceiling` (best_scalar_mapping, default options) on 2 threads at the settings the
+// issue names: (P_Z/P_X as 1/arg1 in thousandths, SNR dB) = 1/9 at 10 and 20 dB, rho_c = 0.9
+// (P_Z/P_X = 0.19/0.81) at 10 dB, 0.05 at 13 dB, 0.02 at 27 dB. Run:
+//   ./build/bench/bench_optimize --benchmark_filter=Ceiling --benchmark_repetitions=3
+void BM_Ceiling(benchmark::State& state) {
+  omp_set_num_threads(2);
+  const double ratios[] = {1.0 / 9, 1.0 / 9, 0.19 / 0.81, 0.05, 0.02};
+  const double snr_db[] = {10, 20, 10, 13, 27};
+  const auto k = static_cast<std::size_t>(state.range(0));
+  const auto setting = modjscc::Setting::from_snr_db(1.0, ratios[k], snr_db[k]);
+  modjscc::optimize::ScalarMappingResult result;
+  for (auto _ : state) {
+    result = modjscc::optimize::best_scalar_mapping(setting);
+    benchmark::DoNotOptimize(result);
+  }
+  state.counters["pieces"] = static_cast<double>(result.encoder.pieces().size());
+  state.SetLabel("snr_db=" + std::to_string(snr_db[k]) + " pz/px=" + std::to_string(ratios[k]) +
+                 " ceiling_db=" + std::to_string(modjscc::to_db(result.sdr)) +
+                 " gap_db=" + std::to_string(modjscc::to_db(result.sdr / result.sdr_modulo())));
+}
+BENCHMARK(BM_Ceiling)->DenseRange(0, 4)->Unit(benchmark::kSecond)->UseRealTime()->Iterations(1);
 
 }  // namespace
 

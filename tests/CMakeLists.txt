@@ -45,6 +45,11 @@ modjscc_add_test_pair(test_coefficient_table)
 modjscc_add_test_pair(test_steady_state)
 modjscc_add_test_pair(test_closed_loop)
 modjscc_add_test_pair(test_piecewise_affine)
+modjscc_add_test_pair(test_scalar_mapping)
+# The search's private parts (grid iteration, fit) are tested directly.
+foreach(target test_scalar_mapping test_scalar_mapping_slow)
+  target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/optimize/src)
+endforeach()
 
 # The command-line tool, run as a user would (only when it is built).
 if(TARGET modjscc_cli)

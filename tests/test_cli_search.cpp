@@ -3,8 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 
@@ -334,6 +336,49 @@ TEST(CliPlot, DrawsThePictureAndWritesItsData) {
   const CliRun missing = run_cli("plot sdr --out x.png");
   EXPECT_EQ(missing.status, 2);
   EXPECT_NE(missing.err.find("--pz or --si-correlation"), std::string::npos) << missing.err;
+}
+
+TEST(CliCeiling, JsonHasTheDocumentedKeysAndTheMapIsWrittenAndDrawn) {
+  const std::string csv = testing::TempDir() + "modjscc_ceiling.csv";
+  const std::string picture = testing::TempDir() + "modjscc_ceiling.svg";
+  const CliRun r = run_cli("ceiling --snr-db 0 --pz 1 --json --out " + csv + " --plot " + picture);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(lines(r.out), 1);
+  const auto json = nlohmann::ordered_json::parse(r.out);
+  std::string keys;
+  for (const auto& item : json.items()) keys += item.key() + ",";
+  EXPECT_EQ(keys,
+            "snr_db,px,pz,sdr,sdr_db,sdr_error_estimate,power,sdr_modulo,sdr_modulo_db,gap_db,"
+            "sdr_two_sided,gap_to_bound_db,pieces,symmetry,min_slope,max_slope,best_start,starts,"
+            "modulo_lattice,modulo_centroid,breakpoints,offsets,slopes,");
+  EXPECT_GE(json["sdr"].get<double>(), json["sdr_modulo"].get<double>() * (1 - 1e-9));
+  EXPECT_LE(json["power"].get<double>(), 1.0);
+  EXPECT_NEAR(json["gap_db"].get<double>(),
+              10 * std::log10(json["sdr"].get<double>() / json["sdr_modulo"].get<double>()), 1e-12);
+  ASSERT_EQ(json["starts"].size(), 4u);
+  EXPECT_EQ(json["starts"][0]["name"], "linear");
+  EXPECT_TRUE(json["starts"][0].contains("sdr"));
+  const std::size_t pieces = json["pieces"].get<std::size_t>();
+  EXPECT_EQ(json["slopes"].size(), pieces);
+  EXPECT_EQ(json["breakpoints"].size(), pieces - 1);
+  // The CSV holds the same pieces, after its provenance line and header.
+  const std::string data = read_file(csv);
+  EXPECT_NE(data.find("\nlower,upper,offset,slope\n-inf,"), std::string::npos) << data;
+  EXPECT_EQ(lines(data), static_cast<int>(pieces) + 2);
+  EXPECT_NE(read_file(picture).find("<svg"), std::string::npos);
+}
+
+TEST(CliCeiling, BadInputIsOneLineAndExitsTwo) {
+  const std::pair<std::string, std::string> cases[] = {
+      {"ceiling --snr-db 10 --pz 0.1 --pieces 0", "--pieces"},
+      {"ceiling --snr-db 10 --pz 0.1 --pieces 2.5", "--pieces"},
+      {"ceiling --snr-db 41 --pz 0.1", "--snr-db = 41"},
+      {"ceiling --snr-db 10 --pz 1e-4", "--pz = 0.0001"},
+      {"ceiling --snr-db 10 --si-correlation 0.9999", "--si-correlation = 0.9999"},
+      {"ceiling --snr-db 10 --pz 0.1 --plot map.gif", "--plot = 'map.gif'"},
+      {"ceiling --snr-db 10", "--pz or --si-correlation"},
+  };
+  for (const auto& [arguments, expected] : cases) expect_usage_error(arguments, expected);
 }
 
 }  // namespace

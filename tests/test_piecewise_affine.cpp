@@ -19,6 +19,7 @@
 #include "modjscc/quadrature/posterior.hpp"
 #include "modjscc/quadrature/power.hpp"
 #include "modjscc/quadrature/sdr.hpp"
+#include "reference_piecewise.hpp"
 #include "reference_posterior.hpp"
 
 #ifndef MODJSCC_SLOW_TESTS
@@ -32,14 +33,8 @@ using modjscc::ModuloEncoder;
 using modjscc::PiecewiseAffineEncoder;
 using modjscc::Representative;
 using modjscc::quadrature::DecoderSetting;
-
-// Integral of g over [lower, upper] (ends possibly infinite) by recursive adaptive G15/K31.
-template <class G>
-double integral(const G& g, double lower, double upper, double tolerance = 1e-13,
-                unsigned depth = 15) {
-  using Rule = boost::math::quadrature::gauss_kronrod<double, 31>;
-  return Rule::integrate(g, lower, upper, depth, tolerance);
-}
+using modjscc::test::integral;
+using modjscc::test::reference_distortion;
 
 // A random map of K pieces: breakpoints spread over [-3, 3], offsets and slopes of either sign.
 PiecewiseAffineEncoder random_map(std::mt19937_64& rng, int pieces) {
@@ -230,47 +225,6 @@ TEST(PiecewiseSdr, OnAModuloEncoderItIsTheModuloEngine) {
 }  // namespace
 
 namespace {
-
-// D by Boost's recursive adaptive Gauss-Kronrod over y and then b (finite ranges that hold all
-// but e^-70 of the mass, the b-range split at the images of every piece), with the posterior
-// variance from the per-sample decoder checked above: an integration independent of the engine's.
-double reference_distortion(const PiecewiseAffineEncoder& map, double s2, double sigma2) {
-  const modjscc::quadrature::PiecewisePosterior posterior(map);
-  DecoderSetting setting;
-  setting.pz = s2;
-  setting.snr = 1 / sigma2;
-  double b_low = 0, b_high = 0;
-  std::vector<double> b_points;
-  for (const AffinePiece& p : map.pieces())
-    for (double x : {std::max(p.lower, -12.0), std::min(p.upper, 12.0)}) {
-      const double b = p.offset + p.slope * x;
-      b_points.push_back(b);
-      b_low = std::min(b_low, b - 13 * std::sqrt(sigma2));
-      b_high = std::max(b_high, b + 13 * std::sqrt(sigma2));
-    }
-  b_points.push_back(b_low);
-  b_points.push_back(b_high);
-  std::sort(b_points.begin(), b_points.end());
-  const double y_reach = 12 * std::sqrt(1 + s2);
-  auto over_b = [&](double y) {
-    double sum = 0;
-    for (std::size_t i = 0; i + 1 < b_points.size(); ++i) {
-      if (!(b_points[i + 1] > b_points[i])) continue;
-      sum += integral(
-          [&](double b) {
-            const auto m = posterior.moments(setting, b, y);
-            return std::exp(m.log_evidence) * m.variance;
-          },
-          b_points[i], b_points[i + 1], 1e-12, 10);
-    }
-    return sum;
-  };
-  double total = 0;
-  for (int panel = 0; panel < 16; ++panel)
-    total +=
-        integral(over_b, y_reach * (panel / 8.0 - 1), y_reach * ((panel + 1) / 8.0 - 1), 1e-11, 8);
-  return total;
-}
 
 TEST(PiecewiseSdr, EqualsAnIndependentIntegralOnRandomMaps) {
   std::mt19937_64 rng(5);

@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "bounds_command.hpp"
+#include "ceiling_command.hpp"
 #include "control_figures.hpp"
 #include "example_command.hpp"
 #include "horizon_command.hpp"
@@ -41,6 +42,7 @@ int main(int argc, char** argv) {
   modjscc::cli::add_horizon_command(app);
   modjscc::cli::add_sdr_command(app);
   modjscc::cli::add_optimize_command(app);
+  modjscc::cli::add_ceiling_command(app);
   modjscc::cli::add_table_command(app);
   modjscc::cli::add_merge_command(app);
   modjscc::cli::add_plot_commands(app);

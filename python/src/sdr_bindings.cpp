@@ -8,6 +8,7 @@
 
 #include "arguments.hpp"
 #include "bindings.hpp"
+#include "modjscc/api/ceiling_job.hpp"
 #include "modjscc/api/optimize_job.hpp"
 #include "modjscc/api/sdr_job.hpp"
 #include "modjscc/core/invalid_parameter.hpp"
@@ -128,6 +129,24 @@ py::object optimize_encoder(const py::object& snr_db, const py::object& px, cons
   return report_columns(in.broadcast(), reports, {"representative"});
 }
 
+py::object ceiling(const py::object& snr_db, const py::object& px, const py::object& pz,
+                   const py::object& si_correlation, const py::object& pieces,
+                   const py::object& snr) {
+  api::CeilingRequest request;
+  request.setting.snr_db = optional_real("snr_db", snr_db);
+  request.setting.snr = optional_real("snr", snr);
+  request.setting.px = real_argument("px", px);
+  request.setting.pz = optional_real("pz", pz);
+  request.setting.si_correlation = optional_real("si_correlation", si_correlation);
+  request.pieces = integer_argument("pieces", pieces);
+  api::Json report;
+  {
+    py::gil_scoped_release release;
+    report = api::to_json(api::run_ceiling(request), api::Detail::full);
+  }
+  return to_python(report);
+}
+
 }  // namespace
 
 void init_sdr(py::module_& m) {
@@ -202,6 +221,24 @@ evaluations, status ("converged", "roundoff_limited", "max_evaluations" or "fail
 sdr_error_estimate, message and seconds (wall clock). Floats/ints/strs for scalar input;
 ndarrays of the broadcast shape for arrays (one search per element, in C order). A failed
 search is reported in status and message, not raised. About 0.1-1 s per element.
+)doc");
+
+  m.def(
+      "ceiling", &ceiling, "snr_db"_a = py::none(), "px"_a = 1.0, "pz"_a = py::none(),
+      "si_correlation"_a = py::none(), "pieces"_a = 129, py::kw_only(), "snr"_a = py::none(),
+      R"doc(A locally optimal scalar encoder under E[A^2] <= 1 with the exact MMSE decoder, against the
+modulo optima: `modjscc ceiling --json`, bit for bit. Found by the grid iteration of Akyol
+et al. (decoder = posterior mean, encoder = argmin of distortion + lambda power, relaxation
+in SNR) from four starts, an odd piecewise-affine fit and an NLopt polish on the exact
+engine; the SDR is exact for the map returned. A local optimum, not a bound.
+
+snr_db          channel SNR in dB, in [-20, 40] (or snr=: linear)
+px              source power P_X > 0
+pz              SI noise power P_Z with P_X/P_Z in [-30, 30] dB, or instead si_correlation
+pieces          the most pieces of the map, in [1, 4095]
+Returns a dict with the keys of `modjscc ceiling --json` (sdr, sdr_db, power, sdr_modulo,
+gap_db, sdr_two_sided, pieces, starts, the map as breakpoints, offsets and slopes of f on
+X/sqrt(P_X), ...) plus seconds. Scalars only. Seconds to tens of seconds.
 )doc");
 }
 

@@ -156,6 +156,22 @@ class CliEquality(unittest.TestCase):
                 self.assertIsInstance(got["sdr"], float)
                 self.assertIsInstance(got["evaluations"], int)
 
+    def test_ceiling_matches_cli(self):
+        case = dict(snr_db=0, pz=1.0)
+        expected = cli_json("ceiling", *self.flags(case))
+        got = modjscc.ceiling(**case)
+        for key, value in expected.items():
+            if isinstance(value, list) and value and isinstance(value[0], float):
+                np.testing.assert_array_equal(got[key], np.array(value), key)
+            else:
+                self.assertEqual(got[key], value, key)
+        self.assertGreaterEqual(got["sdr"], got["sdr_modulo"] * (1 - 1e-9))
+        self.assertLessEqual(got["power"], 1.0)
+        self.assertIn("seconds", got)
+        with self.assertRaises(modjscc.InvalidParameter) as caught:
+            modjscc.ceiling(snr_db=50, pz=1.0)
+        self.assertIn("snr_db = 50", str(caught.exception))
+
     def test_optimize_array_equals_scalar_calls(self):
         snr_db = np.array([[3.0], [12.0]])
         got = modjscc.optimize(snr_db=snr_db, pz=[0.1, 0.4])

@@ -26,11 +26,25 @@ struct PieceObservation {
   double b;
 };
 
-/// Appends to `out` the components of pieces[first, last) at `seen`. The log weights omit
-/// -log(2 pi)/2 and the SI evidence, common to all pieces.
-void add_piece_components(const std::vector<AffinePiece>& pieces, std::size_t first,
-                          std::size_t last, const PieceObservation& seen,
-                          std::vector<PieceComponent>& out);
+/// What a piece's component needs that does not depend on b or on the prior's mean: the
+/// channel's gain in x, the predictive and posterior spreads. One per piece, for a given prior
+/// variance, scale and noise variance.
+struct PieceLine {
+  double gain;                 // slope / scale
+  double predictive_variance;  // noise + gain^2 variance
+  double half_log_predictive;  // log(predictive_variance) / 2
+  double update;               // variance gain / predictive_variance
+  double sd_post;              // sqrt(variance noise / predictive_variance)
+};
+std::vector<PieceLine> piece_lines(const std::vector<AffinePiece>& pieces,
+                                   const PieceObservation& seen);
+
+/// Appends to `out` the components of pieces[first, last) at `seen` (lines from piece_lines at
+/// the same variance, scale and noise). The log weights omit -log(2 pi)/2 and the SI evidence,
+/// common to all pieces; components lighter than the heaviest by e^-40 are left out.
+void add_piece_components(const std::vector<AffinePiece>& pieces,
+                          const std::vector<PieceLine>& lines, std::size_t first, std::size_t last,
+                          const PieceObservation& seen, std::vector<PieceComponent>& out);
 
 /// The mixture's total log mass, mean and variance. Moments are summed about the heaviest
 /// component's mean, so a variance far below the squared spread of the means stays exact.

@@ -27,9 +27,9 @@ PosteriorMoments PiecewisePosterior::moments(const DecoderSetting& setting, doub
                                   "): outside supported range");
   std::vector<detail::PieceComponent> components;
   components.reserve(encoder_.pieces().size());
-  detail::add_piece_components(encoder_.pieces(), 0, encoder_.pieces().size(),
-                               {mu_y, v_y, std::sqrt(setting.p_enc), 1.0 / setting.snr, b},
-                               components);
+  const detail::PieceObservation seen{mu_y, v_y, std::sqrt(setting.p_enc), 1.0 / setting.snr, b};
+  detail::add_piece_components(encoder_.pieces(), detail::piece_lines(encoder_.pieces(), seen), 0,
+                               encoder_.pieces().size(), seen, components);
   const detail::MixtureMoments mixture = detail::mixture_moments(components);
   if (!std::isfinite(mixture.mean) || !std::isfinite(mixture.variance) ||
       !std::isfinite(mixture.log_mass))

@@ -38,6 +38,7 @@ constexpr double piece_reach = 8.0;     // pieces within 8 sd of mu_y enter the 
 constexpr double channel_reach = 12.0;  // b within 12 channel sd of a piece's image
 constexpr double source_reach = 12.0;   // y within 12 sd of 0
 constexpr int inner_max_panels = 4000;
+constexpr double min_gap_channel_sd = 1.0;  // inner breakpoints at least this far apart
 // Component evaluations of one SDR: about 1e7 take a CPU second.
 constexpr double max_work = 1e8;
 constexpr double log_2pi = 1.83787706640934548356;
@@ -50,7 +51,8 @@ class PiecewiseDistortion {
         sigma2_(sigma2),
         v_y_(s2 / (1 + s2)),
         sd_y_(std::sqrt(s2 / (1 + s2))),
-        odd_(is_odd(encoder)) {}
+        odd_(is_odd(encoder)),
+        lines_(detail::piece_lines(pieces_, {0.0, v_y_, 1.0, sigma2_, 0.0})) {}
 
   /// Whether only y >= 0 is integrated (and doubled).
   bool odd() const { return odd_; }
@@ -83,6 +85,7 @@ class PiecewiseDistortion {
     const std::size_t first = near.first, last = near.second;  // lambdas capture no bindings
     std::vector<double> points;
     for (std::size_t j = first; j < last; ++j) add_b_breakpoints(pieces_[j], mu_y, points);
+    thinned(points, min_gap_channel_sd * std::sqrt(sigma2_));
     std::vector<detail::PieceComponent> components;
     const double log_density_y = -0.5 * (y * y / (1 + s2_) + std::log(1 + s2_) + log_2pi);
     const double density_y = std::exp(log_density_y);
@@ -90,7 +93,8 @@ class PiecewiseDistortion {
     long evaluated = 0;
     auto h = [&](double b) -> Sample {
       components.clear();
-      detail::add_piece_components(pieces_, first, last, {mu_y, v_y_, 1.0, sigma2_, b}, components);
+      detail::add_piece_components(pieces_, lines_, first, last, {mu_y, v_y_, 1.0, sigma2_, b},
+                                   components);
       evaluated += static_cast<long>(components.size());
       const detail::MixtureMoments mixture = detail::mixture_moments(components);
       return {std::exp(mixture.log_mass - 0.5 * log_2pi) * mixture.variance, 0.0};
@@ -152,6 +156,16 @@ class PiecewiseDistortion {
     for (double i = 1; i < count; ++i) points.push_back(from + (to - from) * i / count);
   }
 
+  // Sorted, without points closer than `gap` to the one kept before (the last one kept): the
+  // integrand is smooth on the channel's scale, and overlapping pieces pile up breakpoints.
+  static void thinned(std::vector<double>& points, double gap) {
+    std::sort(points.begin(), points.end());
+    std::size_t kept = 0;
+    for (std::size_t i = 1; i < points.size(); ++i)
+      if (points[i] - points[kept] >= gap || i + 1 == points.size()) points[++kept] = points[i];
+    points.resize(std::min(points.size(), kept + 1));
+  }
+
   static std::vector<double> clipped(std::vector<double> points, double from, double to) {
     points.erase(std::remove_if(points.begin(), points.end(),
                                 [&](double p) { return !(p >= from && p <= to); }),
@@ -162,6 +176,7 @@ class PiecewiseDistortion {
   const std::vector<AffinePiece>& pieces_;
   double s2_, sigma2_, v_y_, sd_y_;
   bool odd_;
+  std::vector<detail::PieceLine> lines_;
   AdaptiveOptions inner_;
   mutable std::atomic<long> work_{0};
 };

@@ -53,6 +53,7 @@ REPO = Path(__file__).resolve().parents[2]
 TIME_FACTOR = float(os.environ.get("MODJSCC_FUZZ_TIME_FACTOR", "1"))
 QUICK_LIMIT = 5.0 * TIME_FACTOR  # CPU seconds for a case that optimizes nothing
 OPTIMIZING_LIMIT = 20.0 * TIME_FACTOR  # for one that optimizes an encoder or draws a figure
+CEILING_LIMIT = 60.0 * TIME_FACTOR  # for a ceiling search (seconds to tens of seconds)
 WALL_FACTOR = 3  # a case is killed after WALL_FACTOR x its limit + 10 s of wall time (a hang
 # that burns no CPU); the limits are CPU time, which other work on a shared machine leaves alone
 SLACK = 1e-9  # relative slack of the SDR and cost bounds
@@ -1112,6 +1113,49 @@ def path_case(rng, index):
     return case
 
 
+def ceiling_fields(rng):
+    """A valid ceiling setting, in its cheaper part (SNR and P_X/P_Z within +-10 dB)."""
+    fields = {"snr_db": rounded(rng, rng.uniform(-10, 10))}
+    if rng.random() < 0.5:
+        fields["si_correlation"] = rounded(rng, rng.uniform(0.3, 0.95))
+    else:
+        fields["pz"] = rounded(rng, from_db(rng.uniform(-10, 10)))
+    if rng.random() < 0.3:
+        fields["pieces"] = rng.choice((1, 3, 7, 129, 4095))
+    return fields
+
+
+def ceiling_case(rng, index, cheap):
+    """`ceiling`: a valid search with --json, or refused input naming its flag."""
+    fields = ceiling_fields(rng)
+    expect, culprits, note, extra = "ok", (), "valid ceiling", ["--json"]
+    if cheap:
+        expect = "error"
+        u = rng.random()
+        if u < 0.25:
+            fields["pieces"] = rng.choice((0, -1, 4096, "2.5", "x", "1e3"))
+            culprits = ("pieces",)
+        elif u < 0.45:
+            fields["snr_db"] = rng.choice((40.5, 41, 100, -20.5, -300, "nan", "inf"))
+            culprits = ("snr_db",)
+        elif u < 0.65:
+            fields.pop("si_correlation", None)
+            fields["pz"] = rng.choice((1e-4, 1e-3 * 0.99, 1e3 * 1.01, 0, -1, "nan"))
+            culprits = ("pz",)
+        elif u < 0.8:
+            fields.pop("pz", None)
+            fields["si_correlation"] = rng.choice((0.9996, 0.03, 1, 0, "nan"))
+            culprits = ("si_correlation",)
+        else:
+            extra = [f"--plot={rng.choice(('map.gif', 'map', '', 'missing/m.png'))}"]
+            culprits = ("plot",)
+        note = f"refused {culprits[0]}"
+    argv = ["ceiling"] + [f"{flag_of(k)}={v}" for k, v in fields.items()] + extra
+    return Case(index, "cli", "ceiling", "ceiling", expect, QUICK_LIMIT if cheap else
+                CEILING_LIMIT, note=note, argv=argv, check="ceiling_json" if not cheap else "",
+                culprits=tuple(flag_of(c) for c in culprits))
+
+
 # Each CLI class: (name, tier, weight, maker(rng, index, commands)). Tiers: "cheap" (refused, or
 # a job of milliseconds), "medium" (one optimization or a small Monte Carlo), "heavy" (a figure).
 CLI_CLASSES = (
@@ -1123,6 +1167,7 @@ CLI_CLASSES = (
     ("table", "cheap", 5, lambda rng, i, c: table_case(rng, i, True)),
     ("plot", "cheap", 3, lambda rng, i, c: plot_case(rng, i, True)),
     ("merge", "cheap", 2, lambda rng, i, c: merge_case(rng, i)),
+    ("ceiling", "cheap", 2, lambda rng, i, c: ceiling_case(rng, i, True)),
     ("reproduce", "cheap", 3, lambda rng, i, c: reproduce_case(rng, i, True)),
     ("path", "cheap", 8, lambda rng, i, c: path_case(rng, i)),
     ("io", "cheap", 3, lambda rng, i, c: io_failure_case(rng, i)),
@@ -1131,6 +1176,7 @@ CLI_CLASSES = (
     ("example", "medium", 2, lambda rng, i, c: example_case(rng, i)),
     ("plot", "heavy", 3, lambda rng, i, c: plot_case(rng, i, False)),
     ("reproduce", "heavy", 3, lambda rng, i, c: reproduce_case(rng, i, False)),
+    ("ceiling", "heavy", 1, lambda rng, i, c: ceiling_case(rng, i, False)),
 )
 
 # ------------------------------------------------------------------------------------------------
@@ -1441,8 +1487,25 @@ def attribute_call(rng, call):
     return replace(call, target=f"{cls}.{member}")
 
 
+def python_ceiling_case(rng, index):
+    """modjscc.ceiling(...): a valid search (cheaper settings), or a refused keyword."""
+    fields = ceiling_fields(rng)
+    expect, culprits, note = "ok", (), "valid ceiling"
+    if rng.random() < 0.7:
+        name, value = rng.choice((("pieces", 0), ("pieces", 2.5), ("snr_db", 41.0),
+                                  ("snr_db", float("nan")), ("px", -1.0)))
+        fields[name] = value
+        expect, culprits, note = "error", (name,), f"{name} = {value!r}"
+    call = Call("ceiling", fields, (), False, expect, culprits, note, expect == "ok")
+    return Case(index, "python", "ceiling", "ceiling", expect,
+                CEILING_LIMIT if expect == "ok" else QUICK_LIMIT, note=note,
+                expr=python_expression(call), check="ceiling", context={},
+                culprits=tuple(keyword_of(c) for c in culprits))
+
+
 PYTHON_CLASSES = (
     ("job", "cheap", 45, lambda rng, i, c: python_case(rng, i, "job")),
+    ("ceiling", "medium", 1, lambda rng, i, c: python_ceiling_case(rng, i)),
     ("sample", "cheap", 55, lambda rng, i, c: python_case(rng, i, "sample")),
     ("job_medium", "medium", 20, lambda rng, i, c: python_case(rng, i, "job_medium")),
 )
@@ -1547,6 +1610,32 @@ def check_optimum(row):
     return problems
 
 
+CEILING_JSON_KEYS = ("snr_db", "px", "pz", "sdr", "sdr_db", "sdr_error_estimate", "power",
+                     "sdr_modulo", "sdr_modulo_db", "gap_db", "sdr_two_sided", "gap_to_bound_db",
+                     "pieces", "symmetry", "min_slope", "max_slope", "best_start", "starts",
+                     "modulo_lattice", "modulo_centroid", "breakpoints", "offsets", "slopes")
+
+
+def check_ceiling(report):
+    """ceiling: modulo optimum <= SDR <= two-sided bound, E[A^2] <= 1, the map's arrays fit."""
+    problems = []
+    try:
+        if not above(report["sdr"], report["sdr_modulo"]):
+            problems.append(("ceiling below the modulo optimum",
+                             f"sdr {report['sdr']!r} < {report['sdr_modulo']!r}"))
+        if not below(report["sdr"], report["sdr_two_sided"]):
+            problems.append(("ceiling above the two-sided bound",
+                             f"sdr {report['sdr']!r} > {report['sdr_two_sided']!r}"))
+        if report["power"] > 1 + POWER_SLACK:
+            problems.append(("ceiling not admissible", f"power {report['power']!r}"))
+        pieces = report["pieces"]
+        if len(report["slopes"]) != pieces or len(report["breakpoints"]) != pieces - 1:
+            problems.append(("map arrays do not fit the piece count", f"{pieces} pieces"))
+    except (KeyError, TypeError) as error:
+        problems.append(("malformed ceiling report", f"{type(error).__name__}: {error}"))
+    return problems
+
+
 def check_bounds(report, context):
     """bounds: impossibility <= achievable (<= the linear cost when optimized)."""
     problems = keys_problems(report, BOUNDS_JSON_KEYS, exact=context.get("exact_keys", True))
@@ -1648,7 +1737,8 @@ def read_help(cli):
 def help_problems(commands):
     """Subcommands without a generator, and choice words the fuzzer does not know."""
     covered = {(), ("sdr",), ("optimize",), ("table",), ("bounds",), ("horizon",), ("simulate",),
-               ("plot",), ("plot", "sdr"), ("reproduce",), ("example",), ("merge",)}
+               ("plot",), ("plot", "sdr"), ("reproduce",), ("example",), ("merge",),
+               ("ceiling",)}
     covered |= {("reproduce", f) for f in ("fig2", "fig3", "fig4", "fig5")}
     problems = []
     for path, info in commands.items():
@@ -1662,7 +1752,7 @@ def help_problems(commands):
     return problems
 
 
-PYTHON_COVERED = set(PY_JOBS) | {t.split(".")[0] for t in PY_CALLS}
+PYTHON_COVERED = set(PY_JOBS) | {t.split(".")[0] for t in PY_CALLS} | {"ceiling"}
 PYTHON_NOT_CALLS = {"ParameterError", "InvalidParameter", "ConflictingParameters",
                     "MissingParameter", "OutsideSupportedRange", "NoSteadyState",
                     "REPRESENTATIVES"}
@@ -1909,6 +1999,8 @@ def json_output_problems(job, text, context):
         problems += check_sdr(report, context)
     elif job == "optimize":
         problems += keys_problems(report, OPTIMIZE_JSON_KEYS) + check_optimum(report)
+    elif job == "ceiling":
+        problems += keys_problems(report, CEILING_JSON_KEYS) + check_ceiling(report)
     elif job == "table":
         problems += check_table_row(report)
     elif job == "bounds":
@@ -2116,6 +2208,8 @@ def judge_python_result(modjscc, np, task, result):
     elif target == "sdr" and isinstance(value, float) and "ratio" in context and context.get(
             "normalized"):
         problems += sdr_value_problems(value, context)
+    elif target == "ceiling" and isinstance(value, dict):
+        problems += check_ceiling(value)
     elif target == "simulate":
         problems += check_simulation(value, context)
     elif target == "horizon":
