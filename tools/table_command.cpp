@@ -26,6 +26,7 @@ struct TableFlags {
   std::string snr_db = "-10:40:1", px_over_pz_db = "-10:30:1", out;
   Representative representative = Representative::lattice;
   api::TableFormat format = api::TableFormat::csv;
+  api::TableRows rows = api::TableRows::optimum;
   std::optional<api::Shard> shard;
   ProgressOptions progress;
 };
@@ -48,14 +49,14 @@ void run_table(const TableFlags& flags) {
   // Everything is validated before any work starts.
   api::TableRequest request{api::parse_grid("snr_db", flags.snr_db, -300, 300),
                             api::parse_grid("px_over_pz_db", flags.px_over_pz_db, -300, 300),
-                            flags.representative};
+                            flags.representative, flags.rows};
   request.validate();
   check_output_file("out", flags.out);
   const bool csv = flags.format == api::TableFormat::csv;
   const std::string command = "modjscc table --snr-db " + flags.snr_db + " --px-over-pz-db " +
                               flags.px_over_pz_db + " --representative " +
-                              to_string(flags.representative) + " --format " +
-                              api::choice_name(flags.format);
+                              to_string(flags.representative) + rows_clause(flags.rows) +
+                              " --format " + api::choice_name(flags.format);
   const std::string share = flags.shard ? " | shard " + flags.shard->name() : "";
   const std::string signature =
       "modjscc table journal | " + version_line() + " | " + command + share;
@@ -91,7 +92,7 @@ void run_table(const TableFlags& flags) {
     if (mine.holds(i)) rows[i] = journal.row(i);
   write_output(flags.out, flags.shard ? table_part_text(command, api::choice_name(flags.format),
                                                         journal.header(), mine, rows)
-                                      : table_text(journal.header(), csv, rows));
+                                      : table_text(journal.header(), csv, flags.rows, rows));
   journal.remove();
 }
 
@@ -112,6 +113,11 @@ void add_table_command(CLI::App& app) {
                                "csv (with a provenance line) or jsonl")
       ->default_str("csv");
   add_representative_option(*command, flags->representative);
+  add_choice<api::TableRows>(*command, "rows", flags->rows,
+                             "optimum: the modulo optimum of --representative; ceiling: the "
+                             "ceiling (see `ceiling`) against both representatives' optima, on "
+                             "SNR [-20, 40] dB x P_X/P_Z [-30, 30] dB")
+      ->default_str("optimum");
   add_parsed(*command, "shard", flags->shard, api::parse_shard,
              "compute only share K of N of the grid (points i with i mod N = K - 1) and write a "
              "part for `modjscc merge`; 1 <= K <= N")

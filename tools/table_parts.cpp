@@ -61,11 +61,16 @@ TableShare read_share(const JobPart& part, std::size_t points) {
 
 }  // namespace
 
-std::string table_text(const std::string& header, bool csv, const std::vector<std::string>& rows) {
+std::string rows_clause(api::TableRows kind) {
+  return kind == api::TableRows::ceiling ? " --rows ceiling" : "";
+}
+
+std::string table_text(const std::string& header, bool csv, api::TableRows kind,
+                       const std::vector<std::string>& rows) {
   std::string text;
   if (csv) {
     text += header + "\n";
-    for (const std::string& column : api::table_columns())
+    for (const std::string& column : api::table_columns(kind))
       text += (text.back() == '\n' ? "" : ",") + column;
     text += "\n";
   }
@@ -100,8 +105,11 @@ std::string merge_table_parts(const std::vector<JobPart>& parts) {
     // The header of share 1: with SOURCE_DATE_EPOCH set, every share's is the same.
     if (header.empty()) header = share.header;
   }
-  return table_text(header, shares.front()->job.find(" | format csv | ") != std::string::npos,
-                    rows);
+  const std::string& job = shares.front()->job;
+  const std::string rows_flag = rows_clause(api::TableRows::ceiling);
+  const bool ceiling = job.find(rows_flag + " ") != std::string::npos;
+  return table_text(header, job.find(" | format csv | ") != std::string::npos,
+                    ceiling ? api::TableRows::ceiling : api::TableRows::optimum, rows);
 }
 
 }  // namespace modjscc::cli

@@ -10,12 +10,18 @@
 #include <vector>
 
 #include "job_parts.hpp"
+#include "modjscc/api/choices.hpp"
 #include "modjscc/api/text_input.hpp"
 
 namespace modjscc::cli {
 
-/// The table file: the header line and the column line for CSV, then the rows in grid order.
-std::string table_text(const std::string& header, bool csv, const std::vector<std::string>& rows);
+/// The table file: the header line and the column line (of `kind` rows) for CSV, then the rows
+/// in grid order.
+std::string table_text(const std::string& header, bool csv, api::TableRows kind,
+                       const std::vector<std::string>& rows);
+
+/// " --rows ceiling" for ceiling rows, "" for optimum rows (whose commands predate the flag).
+std::string rows_clause(api::TableRows kind);
 
 /// The part of share `shard` of the job `command` (P = rows.size() points; only the share's
 /// rows are read).

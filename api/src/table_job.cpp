@@ -2,6 +2,7 @@
 
 #include <exception>
 
+#include "modjscc/api/ceiling_job.hpp"
 #include "modjscc/api/optimize_job.hpp"
 #include "modjscc/core/closed_forms.hpp"
 #include "modjscc/core/invalid_parameter.hpp"
@@ -12,11 +13,15 @@ void TableRequest::validate() const {
   for (auto [grid, name] :
        {std::pair{&snr_db, "snr_db"}, std::pair{&px_over_pz_db, "px_over_pz_db"}}) {
     if (grid->empty()) throw missing_parameter(parameter_name(name) + " has no values");
-    // The optimizer's range (require_optimizable).
-    const double highest = grid == &snr_db ? 40 : 60;
+    // The optimizer's range (require_optimizable), or the ceiling's.
+    const bool ceiling = rows == TableRows::ceiling;
+    const double lowest = ceiling ? (grid == &snr_db ? -20 : -30) : -300;
+    const double highest = grid == &snr_db ? 40 : (ceiling ? 30 : 60);
     for (double value : *grid)
-      if (!(value >= -300 && value <= highest))
-        throw invalid_parameter(name, value, "[-300, " + format_number(highest) + "]");
+      if (!(value >= lowest && value <= highest))
+        throw invalid_parameter(name, value,
+                                "[" + format_number(lowest) + ", " + format_number(highest) + "]" +
+                                    (ceiling ? " for ceiling rows" : ""));
   }
   if (snr_db.size() > max_points / px_over_pz_db.size())
     throw conflicting_parameters(
@@ -49,10 +54,34 @@ Json row_of(const TablePoint& point, const Setting& setting,
   return row;
 }
 
+Json ceiling_row_of(const TablePoint& point, const Setting& setting,
+                    const optimize::ScalarMappingResult& r) {
+  const double two_sided = sdr_two_sided(setting);
+  return {{"snr_db", point.snr_db},
+          {"px_over_pz_db", point.px_over_pz_db},
+          {"sdr_lattice", r.modulo_lattice.sdr},
+          {"sdr_centroid", r.modulo_centroid.sdr},
+          {"sdr_ceiling", r.sdr},
+          {"gap_lattice_db", to_db(r.sdr / r.modulo_lattice.sdr)},
+          {"gap_centroid_db", to_db(r.sdr / r.modulo_centroid.sdr)},
+          {"power", r.power},
+          {"pieces", r.encoder.pieces().size()},
+          {"best_start", r.best_start},
+          {"sdr_two_sided", two_sided},
+          {"gap_to_bound_db", to_db(two_sided / r.sdr)}};
+}
+
 }  // namespace
 
 Json table_row(const TableRequest& request, const TablePoint& point) {
   const Setting setting = point_setting(point);
+  if (request.rows == TableRows::ceiling) {
+    optimize::ScalarMappingOptions options;
+    options.parallel = false;  // the points run in parallel instead
+    Json row = ceiling_row_of(point, setting, optimize::best_scalar_mapping(setting, options));
+    require_finite_report(row, "table");
+    return row;
+  }
   optimize::EncoderSearchOptions options;
   options.representative = request.representative;
   options.parallel = false;  // the points run in parallel instead
@@ -61,9 +90,13 @@ Json table_row(const TableRequest& request, const TablePoint& point) {
   return row;
 }
 
-std::vector<std::string> table_columns() {
+std::vector<std::string> table_columns(TableRows rows) {
   const TablePoint origin{0, 0};
-  const Json row = row_of(origin, point_setting(origin), {});
+  optimize::ScalarMappingResult ceiling;
+  ceiling.modulo_lattice.sdr = ceiling.modulo_centroid.sdr = 1;
+  const Json row = rows == TableRows::ceiling
+                       ? ceiling_row_of(origin, point_setting(origin), ceiling)
+                       : row_of(origin, point_setting(origin), {});
   std::vector<std::string> keys;
   for (const auto& item : row.items()) keys.push_back(item.key());
   return keys;

@@ -17,6 +17,10 @@ namespace modjscc::api {
 /// The output format of `table`: CSV with a provenance line, or one JSON object per line.
 enum class TableFormat { csv, jsonl };
 
+/// What a `table` row holds: the modulo optimum of one representative, or the ceiling
+/// (best_scalar_mapping) against both representatives' optima.
+enum class TableRows { optimum, ceiling };
+
 /// Which curves of `reproduce fig4|fig5` to draw (Fig. 3 has one set).
 enum class FigureMode {
   published,  ///< the authors' code (SPEC §4): their gain range, draws, shortcuts, T and runs
@@ -34,6 +38,12 @@ struct Choice {
 /// The words of enum E, in the order help texts list them (specialized below).
 template <class E>
 struct Choices;
+
+template <>
+struct Choices<TableRows> {
+  static constexpr std::array<Choice<TableRows>, 2> list{
+      {{TableRows::optimum, "optimum"}, {TableRows::ceiling, "ceiling"}}};
+};
 
 template <>
 struct Choices<Representative> {
