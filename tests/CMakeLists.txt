@@ -46,6 +46,7 @@ modjscc_add_test_pair(test_steady_state)
 modjscc_add_test_pair(test_closed_loop)
 modjscc_add_test_pair(test_piecewise_affine)
 modjscc_add_test_pair(test_scalar_mapping)
+modjscc_add_test(test_piecewise_codec fast SOURCES test_piecewise_codec.cpp)
 # The search's private parts (grid iteration, fit) are tested directly.
 foreach(target test_scalar_mapping test_scalar_mapping_slow)
   target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/optimize/src)

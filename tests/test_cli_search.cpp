@@ -38,6 +38,22 @@ TEST(CliOptimize, JsonHasExactlyTheDocumentedKeys) {
   EXPECT_NE(summary.out.find("centroid representative"), std::string::npos) << summary.out;
 }
 
+TEST(CliOptimize, TheSlopedFamilyReportsItsCellsAndGain) {
+  const CliRun r = run_cli("optimize --snr-db 10 --pz 0.111111 --family sloped --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto json = nlohmann::ordered_json::parse(r.out);
+  EXPECT_EQ(json["family"], "sloped");
+  EXPECT_GE(json["sdr_sloped"].get<double>(), json["sdr"].get<double>() * (1 - 1e-9));
+  EXPECT_GE(json["gain_db"].get<double>(), -1e-9);
+  EXPECT_LE(json["sloped_power"].get<double>(), 1.0);
+  EXPECT_EQ(json["cell_slopes"].size(), 4u);
+  const CliRun modulo = run_cli("optimize --snr-db 10 --pz 0.111111 --family modulo --json");
+  ASSERT_EQ(modulo.status, 0) << modulo.err;
+  EXPECT_EQ(modulo.out.find("family"), std::string::npos) << modulo.out;
+  expect_usage_error("optimize --snr-db 10 --pz 0.111111 --family curved", "--family");
+  expect_usage_error("optimize --snr-db 10 --pz 1e-4 --family sloped", "--pz = 0.0001");
+}
+
 TEST(CliOptimize, BadInputIsOneLineAndExitsTwo) {
   const std::pair<std::string, std::string> cases[] = {
       {"optimize --snr-db 10 --pz 0", "--pz = 0"},

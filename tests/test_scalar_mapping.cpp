@@ -16,6 +16,7 @@
 #include "modjscc/core/closed_forms.hpp"
 #include "modjscc/core/invalid_parameter.hpp"
 #include "modjscc/optimize/scalar_mapping.hpp"
+#include "modjscc/optimize/sloped_family.hpp"
 #include "modjscc/quadrature/piecewise_sdr.hpp"
 #include "modjscc/quadrature/power.hpp"
 #include "reference_piecewise.hpp"
@@ -112,6 +113,26 @@ TEST(BestScalarMapping, NeverBelowTheModuloOptimumAndExactForItsMap) {
     expect_ceiling(Setting::from_snr_db(1, 0.05, 13), false);
     expect_ceiling(Setting::from_snr_db(1, 0.02, 27), false);
   }
+}
+
+TEST(SlopedFamily, NeverBelowTheModuloOptimumAndExactForItsMap) {
+  const Setting setting = Setting::from_snr_db(1, 1.0 / 9, 10);
+  const auto r = modjscc::optimize::optimize_sloped(setting);
+  EXPECT_GE(r.sdr, r.modulo.sdr * (1 - 1e-9));
+  EXPECT_LE(r.power, 1.0);
+  EXPECT_GE(r.power, 1 - 1e-12);
+  ASSERT_EQ(r.slopes.size(), 4u);  // cells 0..3
+  EXPECT_EQ(r.offsets[0], 0.0);
+  // Equal cells: the map's pieces are the modulo optimum's cells.
+  const auto& pieces = r.encoder.pieces();
+  const std::size_t middle = pieces.size() / 2;
+  EXPECT_NEAR(pieces[middle + 1].lower, 0.5 * r.delta, 1e-12 * r.delta);
+  EXPECT_NEAR(pieces[middle + 2].lower, 1.5 * r.delta, 1e-12 * r.delta);
+  EXPECT_NEAR(pieces[middle].upper - pieces[middle].lower, r.delta, 1e-12 * r.delta);
+  modjscc::quadrature::SdrOptions tight;
+  tight.relative_tolerance = 1e-12;
+  const double again = modjscc::quadrature::sdr_piecewise(r.encoder, setting, tight).sdr;
+  EXPECT_NEAR(r.sdr, again, 1e-9 * again);
 }
 
 TEST(BestScalarMapping, TheSameForAnyThreadCount) {

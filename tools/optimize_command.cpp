@@ -40,13 +40,27 @@ std::string summary(const api::OptimizeReport& report, bool si_from_correlation)
       << to_db(two_sided / r.sdr) << " dB\n"
       << "  search          " << to_string(r.status) << " (" << r.message << "), " << r.evaluations
       << " SDR evaluations, " << r.seconds << " s\n";
+  if (report.sloped) {
+    const optimize::SlopedFamilyResult& sloped = *report.sloped;
+    out << "  sloped family   SDR " << sloped.sdr << "  (" << to_db(sloped.sdr)
+        << " dB), error <= " << sloped.sdr_error_estimate << ", power " << sloped.power << ": gain "
+        << to_db(sloped.sdr / r.sdr) << " dB over the modulo optimum\n"
+        << "  cells           Delta = " << sloped.delta << "; (offset, slope) of cells 0..";
+    out << sloped.slopes.size() - 1 << " at unit power:";
+    for (std::size_t k = 0; k < sloped.slopes.size(); ++k)
+      out << " (" << sloped.offsets[k] << ", " << sloped.slopes[k] << ")";
+    out << "\n  search          " << sloped.evaluations << " exact SDR evaluations from the modulo "
+        << "optimum, " << sloped.seconds << " s\n";
+  }
   return out.str();
 }
 
 void run_optimize(const OptimizeFlags& flags) {
   const api::OptimizeReport report = api::run_optimize(flags.request);
-  write_stdout((flags.json ? json17(api::to_json(report)) + "\n"
-                           : summary(report, flags.request.setting.si_from_correlation())));
+  // The sloped family's report holds arrays, which only a nested rendering keeps.
+  const api::Json json = api::to_json(report);
+  write_stdout(flags.json ? (report.sloped ? json.dump() : json17(json)) + "\n"
+                          : summary(report, flags.request.setting.si_from_correlation()));
   if (report.result.status == optimize::SearchStatus::failed)
     throw std::runtime_error("the search failed: " + report.result.message);
 }
@@ -61,6 +75,11 @@ void add_optimize_command(CLI::App& app) {
       "exact MMSE decoder (global search, then local polish)");
   add_setting_options(*command, flags->request.setting);
   add_representative_option(*command, flags->request.representative);
+  add_choice<api::EncoderFamily>(*command, "family", flags->request.family,
+                                 "modulo: (alpha, beta, Delta); sloped: then each of the central "
+                                 "cells 0..3 its own slope and offset (odd), from the modulo "
+                                 "optimum, on the exact engine")
+      ->default_str("modulo");
   command->add_flag("--json", flags->json, "print one JSON object instead of the summary");
   command->callback([flags] { run_optimize(*flags); });
 }

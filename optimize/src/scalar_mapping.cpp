@@ -5,9 +5,9 @@
 #include <cmath>
 #include <exception>
 #include <limits>
-#include <nlopt.hpp>
 
 #include "map_fit.hpp"
+#include "map_polish.hpp"
 #include "mapping_iteration.hpp"
 #include "modjscc/core/invalid_parameter.hpp"
 #include "modjscc/quadrature/piecewise_sdr.hpp"
@@ -20,8 +20,7 @@
 //    linear, up to the target), the better modulo optimum, and two sawtooths of other cell
 //    widths; each is iterated to convergence at the target SNR and fitted by an odd map.
 // 3. Each fitted map is evaluated by the exact engine at unit power; the best few are polished
-//    by LN_BOBYQA over their innermost pieces (central slope, then width, offset and slope of
-//    each piece), the SDR evaluated exactly at every point; the objective keeps its best point.
+//    over their innermost pieces (map_polish.hpp).
 // 4. The best polished map, or the modulo optimum itself when nothing beats it, is reported
 //    with its SDR at the final accuracy and its exact power.
 
@@ -29,153 +28,6 @@ namespace modjscc::optimize {
 namespace {
 
 constexpr double modulo_support = 10.5;  // the modulo map's pieces, as from_modulo's
-constexpr double max_width = 12, min_width = 1e-3, max_offset = 60, max_slope = 1e3;
-
-PiecewiseAffineEncoder unit_power(const PiecewiseAffineEncoder& encoder) {
-  const double power = quadrature::encoder_power(encoder);
-  if (!(power > 0)) throw outside_supported_range("a map of no power");
-  PiecewiseAffineEncoder out = encoder.scaled(1 / std::sqrt(power));
-  // Roundoff may leave E[A^2] a few ulps above 1: step down until it is not.
-  for (double shrink = 1 - 4 * std::numeric_limits<double>::epsilon();
-       quadrature::encoder_power(out) > 1; shrink *= shrink)
-    out = encoder.scaled(shrink / std::sqrt(power));
-  return out;
-}
-
-// Exact SDR of a map at unit power; 0 when the engine cannot integrate it.
-double unit_power_sdr(const detail::OddMap& map, const Setting& setting, double tolerance,
-                      bool parallel) {
-  quadrature::SdrOptions options;
-  options.relative_tolerance = tolerance;
-  options.parallel = parallel;
-  try {
-    return quadrature::sdr_piecewise(unit_power(map.encoder()), setting, options).sdr;
-  } catch (const outside_supported_range&) {
-    return 0;
-  } catch (const invalid_parameter&) {
-    return 0;  // a polish step outside the encoder's ranges
-  }
-}
-
-// The polish's parameters: the central slope, then width, offset and slope of the innermost
-// `count` pieces; the pieces beyond stay where they are.
-class PolishObjective {
- public:
-  PolishObjective(detail::OddMap map, std::size_t count, const Setting& setting,
-                  const ScalarMappingOptions& options)
-      : base_(std::move(map)), count_(count), setting_(setting), options_(options) {
-    best_map_ = base_;
-  }
-
-  std::vector<double> parameters() const {
-    std::vector<double> theta{base_.central_slope};
-    double previous = 0;
-    for (std::size_t i = 0; i < count_; ++i) {
-      const detail::OddPiece& p = base_.pieces[i];
-      theta.insert(theta.end(), {p.start - previous, p.offset, p.slope});
-      previous = p.start;
-    }
-    return theta;
-  }
-
-  detail::OddMap map_at(const double* theta) const {
-    detail::OddMap map = base_;
-    map.central_slope = theta[0];
-    double start = 0;
-    for (std::size_t i = 0; i < count_; ++i) {
-      start += theta[1 + 3 * i];
-      map.pieces[i] = {start, theta[2 + 3 * i], theta[3 + 3 * i]};
-    }
-    return map;
-  }
-
-  double operator()(const double* theta) {
-    ++evaluations_;
-    const detail::OddMap map = map_at(theta);
-    if (count_ < map.pieces.size() && map.pieces[count_ - 1].start >= map.pieces[count_].start)
-      return 0;  // overtook a fixed piece
-    const double sdr = unit_power_sdr(map, setting_, options_.polish_tolerance, options_.parallel);
-    if (sdr > best_sdr_) best_sdr_ = sdr, best_map_ = map;
-    return sdr > 0 ? std::log(sdr) : -1e3;
-  }
-
-  long evaluations() const { return evaluations_; }
-  const detail::OddMap& best_map() const { return best_map_; }
-  double best_sdr() const { return best_sdr_; }
-  void seed(double sdr) { best_sdr_ = sdr; }
-
- private:
-  detail::OddMap base_;
-  std::size_t count_;
-  Setting setting_;
-  const ScalarMappingOptions& options_;
-  long evaluations_ = 0;
-  detail::OddMap best_map_;
-  double best_sdr_ = 0;
-};
-
-// Polishes `map` (exact SDR `sdr`); returns the best map seen and counts the evaluations.
-detail::OddMap polish(const detail::OddMap& map, double& sdr, long& evaluations,
-                      const Setting& setting, const ScalarMappingOptions& options) {
-  const std::size_t count =
-      std::min(map.pieces.size(), static_cast<std::size_t>(options.polished_pieces));
-  if (count == 0) return map;  // one slope: the power fixes it
-  PolishObjective objective(map, count, setting, options);
-  objective.seed(sdr);
-  std::vector<double> theta = objective.parameters();
-  const std::size_t n = theta.size();
-  std::vector<double> lower(n), upper(n), step(n);
-  lower[0] = -max_slope, upper[0] = max_slope, step[0] = 0.05 * (std::abs(theta[0]) + 0.1);
-  for (std::size_t i = 0; i < count; ++i) {
-    const std::size_t w = 1 + 3 * i;
-    lower[w] = min_width, upper[w] = max_width;
-    lower[w + 1] = -max_offset, upper[w + 1] = max_offset;
-    lower[w + 2] = -max_slope, upper[w + 2] = max_slope;
-    step[w] = std::max(0.01, 0.05 * theta[w]);
-    step[w + 1] = 0.05;
-    step[w + 2] = 0.05 * (std::abs(theta[w + 2]) + 0.1);
-  }
-  for (std::size_t k = 0; k < n; ++k) {
-    theta[k] = std::clamp(theta[k], lower[k], upper[k]);
-    step[k] = std::min(step[k], 0.25 * (upper[k] - lower[k]));
-  }
-  nlopt::opt opt(nlopt::LN_BOBYQA, static_cast<unsigned>(n));
-  opt.set_lower_bounds(lower);
-  opt.set_upper_bounds(upper);
-  opt.set_initial_step(step);
-  opt.set_maxeval(options.polish_evaluations);
-  // Steps that gain less than the SDR's accuracy are noise; the budget bounds the rest.
-  opt.set_ftol_abs(0.1 * options.polish_tolerance);
-  opt.set_xtol_rel(1e-6);
-  struct Context {
-    PolishObjective* objective;
-    nlopt::opt* opt;
-    std::exception_ptr error;
-  } context{&objective, &opt, nullptr};
-  opt.set_max_objective(
-      [](unsigned, const double* x, double*, void* data) {
-        auto* c = static_cast<Context*>(data);
-        try {
-          return (*c->objective)(x);
-        } catch (...) {
-          c->error = std::current_exception();
-          c->opt->force_stop();
-          return -1e3;
-        }
-      },
-      &context);
-  double value = 0;
-  try {
-    opt.optimize(theta, value);
-  } catch (const std::exception&) {
-    // roundoff_limited and other stops leave the best point in the objective
-  }
-  if (context.error) std::rethrow_exception(context.error);
-  evaluations += objective.evaluations();
-  sdr = objective.best_sdr();
-  return objective.best_map();
-}
-
 struct Candidate {
   MappingStart start;
   detail::OddMap map;
@@ -244,7 +96,7 @@ ScalarMappingResult best_scalar_mapping(const Setting& setting,
     c.start.iterations = iterated.iterations;
     c.start.pieces = static_cast<int>(2 * c.map.pieces.size() + 1);
     c.start.sdr_fitted = c.start.sdr =
-        unit_power_sdr(c.map, setting, options.polish_tolerance, options.parallel);
+        detail::unit_power_sdr(c.map, setting, options.polish_tolerance, options.parallel);
     candidates.push_back(std::move(c));
   }
   // Polish the best fitted maps (ties by start order).
@@ -257,7 +109,10 @@ ScalarMappingResult best_scalar_mapping(const Setting& setting,
        ++k) {
     Candidate& c = candidates[order[k]];
     if (!(c.start.sdr_fitted > 0) || options.polish_evaluations == 0) continue;
-    c.map = polish(c.map, c.start.sdr, c.start.evaluations, setting, options);
+    c.map = detail::polish(c.map,
+                           {static_cast<std::size_t>(options.polished_pieces), true,
+                            options.polish_evaluations, options.polish_tolerance, options.parallel},
+                           setting, c.start.sdr, c.start.evaluations);
     c.start.polished = true;
   }
   // The best start against the modulo optimum itself.
@@ -270,7 +125,7 @@ ScalarMappingResult best_scalar_mapping(const Setting& setting,
   final_options.relative_tolerance = options.final_tolerance;
   final_options.parallel = options.parallel;
   const auto evaluate = [&](const PiecewiseAffineEncoder& encoder, const std::string& name) {
-    const PiecewiseAffineEncoder unit = unit_power(encoder);
+    const PiecewiseAffineEncoder unit = detail::unit_power(encoder);
     const quadrature::SdrResult r = quadrature::sdr_piecewise(unit, setting, final_options);
     if (r.sdr > result.sdr) {
       result.encoder = unit;

@@ -108,10 +108,11 @@ py::object sdr(const py::object& snr_db, const py::object& px, const py::object&
 
 py::object optimize_encoder(const py::object& snr_db, const py::object& px, const py::object& pz,
                             const py::object& si_correlation, const py::object& representative,
-                            const py::object& snr) {
+                            const py::object& snr, const py::object& family) {
   using R = api::OptimizeRequest;
   api::OptimizeRequest base;
   base.representative = representative_argument(representative);
+  base.family = api::parse_choice<api::EncoderFamily>("family", text_argument("family", family));
   const RequestBroadcast<R, 5> in({{
       {"snr_db", snr_db, [](R& r, double v) { r.setting.snr_db = v; }},
       {"snr", snr, [](R& r, double v) { r.setting.snr = v; }},
@@ -207,7 +208,7 @@ numeric arguments broadcast. An encoder with E[A^2] > 1 is evaluated as given (s
   m.def(
       "optimize", &optimize_encoder, "snr_db"_a = py::none(), "px"_a = 1.0, "pz"_a = py::none(),
       "si_correlation"_a = py::none(), "representative"_a = "lattice", py::kw_only(),
-      "snr"_a = py::none(),
+      "snr"_a = py::none(), "family"_a = "modulo",
       R"doc(The modulo encoder (alpha, beta, Delta) of highest SDR under E[A^2] <= 1 with the exact MMSE
 decoder (global search, then local polish): `modjscc optimize --json`, bit for bit.
 
@@ -215,6 +216,9 @@ snr_db          channel SNR in dB (or snr=: linear)
 px              source power P_X > 0
 pz              SI noise power P_Z > 0, or instead si_correlation rho_c in (0, 1)
 representative  "lattice" or "centroid"
+family          "modulo", or "sloped": then also the central cells' own slopes and offsets
+                (`--family sloped`: the keys family, sdr_sloped, sdr_sloped_db, gain_db,
+                sloped_power, cell_offsets, cell_slopes; seconds per element)
 Returns a dict with the keys of `modjscc optimize --json`: snr_db, px, pz, representative,
 alpha, beta (>= 0), delta, power (E[A^2]), sdr (linear), sdr_db, sdr_linear, sdr_two_sided,
 evaluations, status ("converged", "roundoff_limited", "max_evaluations" or "failed"), plus

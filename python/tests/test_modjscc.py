@@ -156,6 +156,18 @@ class CliEquality(unittest.TestCase):
                 self.assertIsInstance(got["sdr"], float)
                 self.assertIsInstance(got["evaluations"], int)
 
+    def test_sloped_family_matches_cli(self):
+        case = dict(snr_db=10, pz=0.111111, family="sloped")
+        expected = cli_json("optimize", *self.flags(case))
+        got = modjscc.optimize(**case)
+        for key, value in expected.items():
+            if isinstance(value, list):
+                np.testing.assert_array_equal(got[key], np.array(value), key)
+            else:
+                self.assertEqual(got[key], value, key)
+        with self.assertRaises(modjscc.InvalidParameter):
+            modjscc.optimize(snr_db=10, pz=0.1, family="curved")
+
     def test_ceiling_matches_cli(self):
         case = dict(snr_db=0, pz=1.0)
         expected = cli_json("ceiling", *self.flags(case))

@@ -23,10 +23,9 @@ struct PieceGaussian {
 
 }  // namespace
 
-std::vector<PieceLine> piece_lines(const std::vector<AffinePiece>& pieces,
-                                   const PieceObservation& seen) {
-  std::vector<PieceLine> lines;
-  lines.reserve(pieces.size());
+void piece_lines(const std::vector<AffinePiece>& pieces, const PieceObservation& seen,
+                 std::vector<PieceLine>& lines) {
+  lines.clear();
   for (const AffinePiece& piece : pieces) {
     // b = c_j + g x + N on the piece, g the slope in x: predictive N(b; c_j + g mean, s_j^2),
     // whose normalization differs between pieces of different slopes.
@@ -36,7 +35,6 @@ std::vector<PieceLine> piece_lines(const std::vector<AffinePiece>& pieces,
                      seen.variance * gain / predictive,
                      std::sqrt(seen.variance * seen.noise_variance / predictive)});
   }
-  return lines;
 }
 
 void add_piece_components(const std::vector<AffinePiece>& pieces,

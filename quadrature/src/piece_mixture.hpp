@@ -36,8 +36,9 @@ struct PieceLine {
   double update;               // variance gain / predictive_variance
   double sd_post;              // sqrt(variance noise / predictive_variance)
 };
-std::vector<PieceLine> piece_lines(const std::vector<AffinePiece>& pieces,
-                                   const PieceObservation& seen);
+/// Fills `lines` (cleared first, so a reused vector allocates nothing once large enough).
+void piece_lines(const std::vector<AffinePiece>& pieces, const PieceObservation& seen,
+                 std::vector<PieceLine>& lines);
 
 /// Appends to `out` the components of pieces[first, last) at `seen` (lines from piece_lines at
 /// the same variance, scale and noise). The log weights omit -log(2 pi)/2 and the SI evidence,

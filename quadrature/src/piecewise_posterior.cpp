@@ -25,11 +25,14 @@ PosteriorMoments PiecewisePosterior::moments(const DecoderSetting& setting, doub
     throw outside_supported_range("the posterior's prior-and-SI mean or variance overflows (" +
                                   format_number(mu_y) + ", " + format_number(v_y) +
                                   "): outside supported range");
-  std::vector<detail::PieceComponent> components;
-  components.reserve(encoder_.pieces().size());
+  // Buffers per thread: after a thread's first call on this many pieces, none allocates.
+  thread_local std::vector<detail::PieceComponent> components;
+  thread_local std::vector<detail::PieceLine> lines;
+  components.clear();
   const detail::PieceObservation seen{mu_y, v_y, std::sqrt(setting.p_enc), 1.0 / setting.snr, b};
-  detail::add_piece_components(encoder_.pieces(), detail::piece_lines(encoder_.pieces(), seen), 0,
-                               encoder_.pieces().size(), seen, components);
+  detail::piece_lines(encoder_.pieces(), seen, lines);
+  detail::add_piece_components(encoder_.pieces(), lines, 0, encoder_.pieces().size(), seen,
+                               components);
   const detail::MixtureMoments mixture = detail::mixture_moments(components);
   if (!std::isfinite(mixture.mean) || !std::isfinite(mixture.variance) ||
       !std::isfinite(mixture.log_mass))

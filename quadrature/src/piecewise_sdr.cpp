@@ -51,8 +51,9 @@ class PiecewiseDistortion {
         sigma2_(sigma2),
         v_y_(s2 / (1 + s2)),
         sd_y_(std::sqrt(s2 / (1 + s2))),
-        odd_(is_odd(encoder)),
-        lines_(detail::piece_lines(pieces_, {0.0, v_y_, 1.0, sigma2_, 0.0})) {}
+        odd_(is_odd(encoder)) {
+    detail::piece_lines(pieces_, {0.0, v_y_, 1.0, sigma2_, 0.0}, lines_);
+  }
 
   /// Whether only y >= 0 is integrated (and doubled).
   bool odd() const { return odd_; }

@@ -156,6 +156,8 @@ CHOICES = {
     "decoder_prior": ("prediction", "authors"),
     "schedule": ("fixed", "adaptive"),
     "format": ("csv", "jsonl"),
+    "family": ("modulo", "sloped"),
+    "rows": ("optimum", "ceiling"),
 }
 SETTING_FIELDS = ("snr_db", "snr", "px", "pz", "si_correlation")
 COEFFICIENT_FIELDS = ("alpha", "beta", "delta", "representative", "normalize")

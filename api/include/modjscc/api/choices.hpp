@@ -17,6 +17,10 @@ namespace modjscc::api {
 /// The output format of `table`: CSV with a provenance line, or one JSON object per line.
 enum class TableFormat { csv, jsonl };
 
+/// The encoder family `optimize` searches: the modulo family (alpha, beta, Delta), or the sloped
+/// one (its central cells each with their own slope and offset, optimize/sloped_family.hpp).
+enum class EncoderFamily { modulo, sloped };
+
 /// What a `table` row holds: the modulo optimum of one representative, or the ceiling
 /// (best_scalar_mapping) against both representatives' optima.
 enum class TableRows { optimum, ceiling };
@@ -38,6 +42,12 @@ struct Choice {
 /// The words of enum E, in the order help texts list them (specialized below).
 template <class E>
 struct Choices;
+
+template <>
+struct Choices<EncoderFamily> {
+  static constexpr std::array<Choice<EncoderFamily>, 2> list{
+      {{EncoderFamily::modulo, "modulo"}, {EncoderFamily::sloped, "sloped"}}};
+};
 
 template <>
 struct Choices<TableRows> {

@@ -18,8 +18,9 @@ class PiecewisePosterior {
   explicit PiecewisePosterior(PiecewiseAffineEncoder encoder) : encoder_(std::move(encoder)) {}
 
   /// Mean, variance and evidence at (b, y), every piece summed (PosteriorMoments::cells counts
-  /// them). Throws invalid_parameter for an invalid setting or non-finite b, y, and
-  /// outside_supported_range when the moments overflow.
+  /// those that weigh: within e^-40 of the heaviest). Allocates nothing once a thread has
+  /// decoded a map of this many pieces. Throws invalid_parameter for an invalid setting or
+  /// non-finite b, y, and outside_supported_range when the moments overflow.
   PosteriorMoments moments(const DecoderSetting& setting, double b, double y) const;
 
   /// The encoder it decodes.
