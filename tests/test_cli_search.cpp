@@ -384,6 +384,32 @@ TEST(CliCeiling, JsonHasTheDocumentedKeysAndTheMapIsWrittenAndDrawn) {
   EXPECT_NE(read_file(picture).find("<svg"), std::string::npos);
 }
 
+TEST(CliPlot, GapDrawsACeilingTableAndRefusesOtherFiles) {
+  const std::string table = testing::TempDir() + "modjscc_gap_table.csv";
+  {
+    std::ofstream out(table);
+    out << "# a provenance line\n"
+           "snr_db,px_over_pz_db,sdr_lattice,sdr_centroid,sdr_ceiling,gap_lattice_db,"
+           "gap_centroid_db,power,pieces,best_start,sdr_two_sided,gap_to_bound_db\n"
+           "0,0,3,3,3,0,0,1,3,modulo,4,1.2\n10,0,12,12,12,0.001,0.001,1,3,modulo,22,2.6\n"
+           "0,10,13.6,13.6,14.3,0.2,0.2,1,55,linear,22,1.9\n10,10,36.6,36.7,37,0.044,0.041,1,29,"
+           "modulo,121,5.1\n";
+  }
+  const std::string picture = testing::TempDir() + "modjscc_gap.svg";
+  const CliRun r = run_cli("plot gap --table " + table + " --out " + picture);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(read_file(picture).find("<svg"), std::string::npos);
+  const std::string other = testing::TempDir() + "modjscc_not_gap.csv";
+  {
+    std::ofstream out(other);
+    out << "snr_db,sdr\n0,1\n";
+  }
+  expect_usage_error("plot gap --table " + other + " --out " + picture,
+                     "has no column px_over_pz_db");
+  expect_usage_error("plot gap --table /nonexistent.csv --out " + picture, "--table");
+  expect_usage_error("plot gap --table " + table + " --out gap.gif", "--out = 'gap.gif'");
+}
+
 TEST(CliCeiling, BadInputIsOneLineAndExitsTwo) {
   const std::pair<std::string, std::string> cases[] = {
       {"ceiling --snr-db 10 --pz 0.1 --pieces 0", "--pieces"},

@@ -4,6 +4,7 @@
 #include <memory>
 #include <sstream>
 
+#include "gap_figure.hpp"
 #include "gnuplot.hpp"
 #include "modjscc/api/sdr_curves.hpp"
 #include "modjscc/api/text_input.hpp"
@@ -101,6 +102,7 @@ void add_plot_commands(CLI::App& app) {
   add_text(*sdr, "snr_db", flags->snr_db, "SNR grid in dB: START:STOP:STEP or a comma list");
   add_picture_options(*sdr, *flags);
   sdr->callback([flags] { run_plot(*flags); });
+  add_gap_figure_command(*plot);
 
   CLI::App* reproduce =
       app.add_subcommand("reproduce", "redraw a figure of the paper at its actual setting");

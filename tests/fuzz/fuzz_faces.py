@@ -1158,6 +1158,28 @@ def ceiling_case(rng, index, cheap):
                 culprits=tuple(flag_of(c) for c in culprits))
 
 
+GAP_TABLE = ("# provenance\nsnr_db,px_over_pz_db,sdr_lattice,sdr_centroid,sdr_ceiling,"
+             "gap_lattice_db,gap_centroid_db,power,pieces,best_start,sdr_two_sided,"
+             "gap_to_bound_db\n0,0,3,3,3,0,0,1,3,modulo,4,1.2\n10,0,12,12,12,0.001,0.001,1,3,"
+             "modulo,22,2.6\n")
+
+
+def gap_case(rng, index):
+    """`plot gap`: a small ceiling table drawn, or a file that is not one refused."""
+    name = rng.choice(("gap.csv", "g ap.csv", "ünï.csv", "'; touch X.csv"))
+    picture = output_name(rng, rng.choice((".png", ".svg")))
+    u = rng.random()
+    if u < 0.4:
+        return Case(index, "cli", "plot gap", "plot", "ok", OPTIMIZING_LIMIT, note="valid gap",
+                    argv=["plot", "gap", f"--table={name}", f"--out={picture}"],
+                    files={name: repr(GAP_TABLE)}, outputs=(picture,), check="text")
+    content = rng.choice(("", "snr_db,sdr\n0,1\n", GAP_TABLE.replace("0.001", "x"),
+                          GAP_TABLE.split("\n0,0")[0] + "\n", GAP_TABLE[:-20]))
+    return Case(index, "cli", "plot gap", "plot", "error", QUICK_LIMIT, note="not a gap table",
+                argv=["plot", "gap", f"--table={name}", f"--out={picture}"],
+                files={name: repr(content)}, culprits=("--table",), names_file=name)
+
+
 # Each CLI class: (name, tier, weight, maker(rng, index, commands)). Tiers: "cheap" (refused, or
 # a job of milliseconds), "medium" (one optimization or a small Monte Carlo), "heavy" (a figure).
 CLI_CLASSES = (
@@ -1170,6 +1192,7 @@ CLI_CLASSES = (
     ("plot", "cheap", 3, lambda rng, i, c: plot_case(rng, i, True)),
     ("merge", "cheap", 2, lambda rng, i, c: merge_case(rng, i)),
     ("ceiling", "cheap", 2, lambda rng, i, c: ceiling_case(rng, i, True)),
+    ("gap", "cheap", 1, lambda rng, i, c: gap_case(rng, i)),
     ("reproduce", "cheap", 3, lambda rng, i, c: reproduce_case(rng, i, True)),
     ("path", "cheap", 8, lambda rng, i, c: path_case(rng, i)),
     ("io", "cheap", 3, lambda rng, i, c: io_failure_case(rng, i)),
@@ -1740,7 +1763,7 @@ def help_problems(commands):
     """Subcommands without a generator, and choice words the fuzzer does not know."""
     covered = {(), ("sdr",), ("optimize",), ("table",), ("bounds",), ("horizon",), ("simulate",),
                ("plot",), ("plot", "sdr"), ("reproduce",), ("example",), ("merge",),
-               ("ceiling",)}
+               ("ceiling",), ("plot", "gap")}
     covered |= {("reproduce", f) for f in ("fig2", "fig3", "fig4", "fig5")}
     problems = []
     for path, info in commands.items():
