@@ -50,6 +50,7 @@ modjscc_add_test(test_piecewise_codec fast SOURCES test_piecewise_codec.cpp)
 # The search's private parts (grid iteration, fit) are tested directly.
 foreach(target test_scalar_mapping test_scalar_mapping_slow)
   target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/optimize/src)
+  target_compile_definitions(${target} PRIVATE MODJSCC_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 endforeach()
 
 # The command-line tool, run as a user would (only when it is built).
@@ -78,6 +79,15 @@ if(TARGET modjscc_cli)
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/golden/check_shipped_rows.sh
                    $<TARGET_FILE:modjscc_cli> ${PROJECT_SOURCE_DIR}/data -10:40:4 -10:30:4)
   set_tests_properties(shipped_table_rows PROPERTIES LABELS fast)
+  # The ceiling table's cheap corner fast (about 20 s), a spread of its rows slow.
+  add_test(NAME shipped_ceiling_rows
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/golden/check_shipped_rows.sh
+                   $<TARGET_FILE:modjscc_cli> ${PROJECT_SOURCE_DIR}/data 0,5 0,5 ceiling)
+  add_test(NAME slow.shipped_ceiling_rows
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/golden/check_shipped_rows.sh
+                   $<TARGET_FILE:modjscc_cli> ${PROJECT_SOURCE_DIR}/data 10,25 5,20 ceiling)
+  set_tests_properties(shipped_ceiling_rows PROPERTIES LABELS fast)
+  set_tests_properties(slow.shipped_ceiling_rows PROPERTIES LABELS slow)
   set_tests_properties(slow.shipped_table_rows PROPERTIES LABELS slow)
   # A one-node Slurm cluster runs scripts/slurm/'s recipes; the merged files must equal one
   # process's (root only: exit 77 skips it otherwise). Serial: it starts daemons and uses every core.

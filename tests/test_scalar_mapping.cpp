@@ -8,6 +8,9 @@
 #include <omp.h>
 
 #include <cmath>
+#include <fstream>
+#include <map>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -133,6 +136,35 @@ TEST(SlopedFamily, NeverBelowTheModuloOptimumAndExactForItsMap) {
   tight.relative_tolerance = 1e-12;
   const double again = modjscc::quadrature::sdr_piecewise(r.encoder, setting, tight).sdr;
   EXPECT_NEAR(r.sdr, again, 1e-9 * again);
+}
+
+TEST(CeilingTable, EveryShippedRowIsAboveBothModuloOptimaAndAdmissible) {
+  std::ifstream in(std::string(MODJSCC_DATA_DIR) + "/ceiling_gap.csv");
+  ASSERT_TRUE(in) << "data/ceiling_gap.csv";
+  std::string line;
+  std::map<std::string, std::size_t> column;
+  int rows = 0;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    std::vector<std::string> cells;
+    std::stringstream stream(line);
+    for (std::string cell; std::getline(stream, cell, ',');) cells.push_back(cell);
+    if (column.empty()) {
+      for (std::size_t i = 0; i < cells.size(); ++i) column[cells[i]] = i;
+      continue;
+    }
+    auto value = [&](const char* name) { return std::stod(cells.at(column.at(name))); };
+    const std::string where = "SNR " + cells[0] + " dB, P_X/P_Z " + cells[1] + " dB";
+    const double ceiling = value("sdr_ceiling");
+    const double lattice = value("sdr_lattice"), centroid = value("sdr_centroid");
+    EXPECT_GE(ceiling, std::max(lattice, centroid) * (1 - 1e-9)) << where;
+    EXPECT_LE(ceiling, value("sdr_two_sided")) << where;
+    EXPECT_LE(value("power"), 1.0) << where;
+    EXPECT_NEAR(value("gap_lattice_db"), modjscc::to_db(ceiling / lattice), 1e-12) << where;
+    EXPECT_NEAR(value("gap_centroid_db"), modjscc::to_db(ceiling / centroid), 1e-12) << where;
+    ++rows;
+  }
+  EXPECT_EQ(rows, 9 * 7);  // SNR 0..40 x P_X/P_Z 0..30 dB in 5 dB steps
 }
 
 TEST(BestScalarMapping, TheSameForAnyThreadCount) {

@@ -75,7 +75,8 @@ void draw(const GnuplotPicture& picture, const std::vector<GapRow>& rows) {
   std::ostringstream script;
   script.precision(10);
   script << picture.preamble()
-         << "set title 'Ceiling (best scalar map found) over the modulo optimum' noenhanced\n"
+         << "set title 'Gain of the ceiling (the best scalar map found: a local optimum, not a "
+            "bound) over the better modulo optimum' noenhanced\n"
          << "set xlabel 'SNR (dB)'\nset ylabel 'gain of the ceiling (dB)'\nset grid\n"
          << "set key outside right top title 'P_X/P_Z' noenhanced\nset yrange [0:*]\n";
   std::size_t block = 0;

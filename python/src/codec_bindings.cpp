@@ -207,7 +207,9 @@ modjscc.posterior_mean with this controller's encoder and SNR.
 (Var[X|b,y], units of X^2), "log_evidence" (log of the joint density p(b, y)) and "cells"
 (cells summed, int). Arguments as for decode(); floats/ints for scalars, else ndarrays.
 )doc")
-          .def_property_readonly("snr", &simulate::ModuloController::snr, "channel SNR (linear)")
+          .def_property_readonly(
+              "snr", [](const simulate::ModuloController& c) { return c.snr(); },
+              "channel SNR (linear)")
           .def_property_readonly(
               "snr_db", [](const simulate::ModuloController& c) { return to_db(c.snr()); },
               "channel SNR in dB")

@@ -10,7 +10,4 @@ double ModuloSensor::encode(double x, double p_enc) const {
   return encoder_(x / std::sqrt(require_positive("p_enc", p_enc)));
 }
 
-ModuloController::ModuloController(const ModuloEncoder& encoder, double snr)
-    : posterior_(encoder), snr_(require_positive("snr", snr)) {}
-
 }  // namespace modjscc::simulate

@@ -10,7 +10,4 @@ double PiecewiseSensor::encode(double x, double p_enc) const {
   return encoder_(x / std::sqrt(require_positive("p_enc", p_enc)));
 }
 
-PiecewiseController::PiecewiseController(PiecewiseAffineEncoder encoder, double snr)
-    : posterior_(std::move(encoder)), snr_(require_positive("snr", snr)) {}
-
 }  // namespace modjscc::simulate

@@ -7,6 +7,7 @@
 
 #include "modjscc/core/encoder.hpp"
 #include "modjscc/quadrature/posterior.hpp"
+#include "modjscc/simulate/posterior_controller.hpp"
 
 namespace modjscc::simulate {
 
@@ -25,27 +26,11 @@ class ModuloSensor {
 };
 
 /// The controller of the modulo code for channel SNR `snr` (linear).
-class ModuloController {
+class ModuloController : public PosteriorController<quadrature::ModuloPosterior> {
  public:
   /// Throws invalid_parameter unless snr > 0.
-  ModuloController(const ModuloEncoder& encoder, double snr);
-  /// E[X | B = b, Y = y] (see quadrature::ModuloPosterior::moments for the errors it throws).
-  double decode(double b, double y, double prior_mean, double prior_variance, double pz,
-                double p_enc) const {
-    return moments(b, y, prior_mean, prior_variance, pz, p_enc).mean;
-  }
-  /// The full posterior summary at (b, y).
-  quadrature::PosteriorMoments moments(double b, double y, double prior_mean, double prior_variance,
-                                       double pz, double p_enc) const {
-    return posterior_.moments({prior_mean, prior_variance, pz, p_enc, snr_}, b, y);
-  }
-  /// The encoder it decodes.
-  const ModuloEncoder& encoder() const noexcept { return posterior_.encoder(); }
-  double snr() const noexcept { return snr_; }  ///< channel SNR (linear)
-
- private:
-  quadrature::ModuloPosterior posterior_;
-  double snr_;
+  ModuloController(const ModuloEncoder& encoder, double snr)
+      : PosteriorController(quadrature::ModuloPosterior(encoder), snr) {}
 };
 
 }  // namespace modjscc::simulate

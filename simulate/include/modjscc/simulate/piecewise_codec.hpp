@@ -8,6 +8,7 @@
 
 #include "modjscc/core/piecewise_affine.hpp"
 #include "modjscc/quadrature/piecewise_posterior.hpp"
+#include "modjscc/simulate/posterior_controller.hpp"
 
 namespace modjscc::simulate {
 
@@ -25,27 +26,11 @@ class PiecewiseSensor {
 };
 
 /// The controller of a piecewise-affine code for channel SNR `snr` (linear).
-class PiecewiseController {
+class PiecewiseController : public PosteriorController<quadrature::PiecewisePosterior> {
  public:
   /// Throws invalid_parameter unless snr > 0.
-  PiecewiseController(PiecewiseAffineEncoder encoder, double snr);
-  /// E[X | B = b, Y = y] (see quadrature::PiecewisePosterior::moments for the errors it throws).
-  double decode(double b, double y, double prior_mean, double prior_variance, double pz,
-                double p_enc) const {
-    return moments(b, y, prior_mean, prior_variance, pz, p_enc).mean;
-  }
-  /// The full posterior summary at (b, y).
-  quadrature::PosteriorMoments moments(double b, double y, double prior_mean, double prior_variance,
-                                       double pz, double p_enc) const {
-    return posterior_.moments({prior_mean, prior_variance, pz, p_enc, snr_}, b, y);
-  }
-  /// The map it decodes.
-  const PiecewiseAffineEncoder& encoder() const noexcept { return posterior_.encoder(); }
-  double snr() const noexcept { return snr_; }  ///< channel SNR (linear)
-
- private:
-  quadrature::PiecewisePosterior posterior_;
-  double snr_;
+  PiecewiseController(PiecewiseAffineEncoder encoder, double snr)
+      : PosteriorController(quadrature::PiecewisePosterior(std::move(encoder)), snr) {}
 };
 
 }  // namespace modjscc::simulate
