@@ -79,13 +79,13 @@ if(TARGET modjscc_cli)
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/golden/check_shipped_rows.sh
                    $<TARGET_FILE:modjscc_cli> ${PROJECT_SOURCE_DIR}/data -10:40:4 -10:30:4)
   set_tests_properties(shipped_table_rows PROPERTIES LABELS fast)
-  # The ceiling table's cheap corner fast (about 20 s), a spread of its rows slow.
+  # Rows of the ceiling table: two cheap ones fast (weak SI, a few seconds), a spread slow.
   add_test(NAME shipped_ceiling_rows
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/golden/check_shipped_rows.sh
-                   $<TARGET_FILE:modjscc_cli> ${PROJECT_SOURCE_DIR}/data 0,5 0,5 ceiling)
+                   $<TARGET_FILE:modjscc_cli> ${PROJECT_SOURCE_DIR}/data 10,40 0 ceiling)
   add_test(NAME slow.shipped_ceiling_rows
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/golden/check_shipped_rows.sh
-                   $<TARGET_FILE:modjscc_cli> ${PROJECT_SOURCE_DIR}/data 10,25 5,20 ceiling)
+                   $<TARGET_FILE:modjscc_cli> ${PROJECT_SOURCE_DIR}/data 0,5,10,25 0,5,20 ceiling)
   set_tests_properties(shipped_ceiling_rows PROPERTIES LABELS fast)
   set_tests_properties(slow.shipped_ceiling_rows PROPERTIES LABELS slow)
   set_tests_properties(slow.shipped_table_rows PROPERTIES LABELS slow)

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <iterator>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
@@ -407,6 +408,22 @@ TEST(CliPlot, GapDrawsACeilingTableAndRefusesOtherFiles) {
   expect_usage_error("plot gap --table " + other + " --out " + picture,
                      "has no column px_over_pz_db");
   expect_usage_error("plot gap --table /nonexistent.csv --out " + picture, "--table");
+  // A damaged cell or a truncated row names the file and line, not the column as a flag.
+  const std::string damaged = testing::TempDir() + "modjscc_gap_damaged.csv";
+  {
+    std::ifstream in(table);
+    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    std::ofstream(damaged) << text.substr(0, text.rfind("0.044"))
+                           << "x,0.041,1,29,modulo,121,5.1\n";
+  }
+  expect_usage_error("plot gap --table " + damaged + " --out " + picture,
+                     "has 'x' in column gap_lattice_db, not a number");
+  {
+    std::ifstream in(table);
+    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    std::ofstream(damaged) << text.substr(0, text.size() - 20);
+  }
+  expect_usage_error("plot gap --table " + damaged + " --out " + picture, "fields, not 12");
   expect_usage_error("plot gap --table " + table + " --out gap.gif", "--out = 'gap.gif'");
 }
 

@@ -129,7 +129,8 @@ void add_ceiling_command(CLI::App& app) {
       "the modulo optima and the two-sided bound");
   add_setting_options(*command, flags->request.setting);
   add_integer(*command, "pieces", flags->request.pieces, 1, 4095,
-              "the most pieces of the map (default 129)");
+              "the most pieces of the fitted maps (default 129; the modulo optimum, when "
+              "nothing beats it, keeps all its cells)");
   command->add_flag("--json", flags->json, "print one JSON object instead of the summary");
   add_text(*command, "out", flags->out,
            "write the map's pieces (lower, upper, offset, slope) as CSV");

@@ -52,13 +52,21 @@ std::vector<GapRow> read_gap_table(const std::string& path) {
               std::string("has no column ") + name + ": not a `table --rows ceiling` CSV");
       continue;
     }
+    const std::string where = path + ":" + std::to_string(number);
+    if (cells.size() != column.size())
+      throw invalid_parameter("table", where, "a `table --rows ceiling` CSV",
+                              "has a row of " + std::to_string(cells.size()) + " fields, not " +
+                                  std::to_string(column.size()));
     double values[4];
     for (int k = 0; k < 4; ++k) {
-      const std::size_t at = column[needed[k]];
-      const std::string where = path + ":" + std::to_string(number);
-      if (at >= cells.size())
-        throw invalid_parameter("table", where, "a `table --rows ceiling` CSV", "has a short row");
-      values[k] = api::parse_number(needed[k], cells[at]);
+      const std::string& text = cells[column[needed[k]]];
+      try {
+        values[k] = api::parse_number(needed[k], text);
+      } catch (const parameter_error&) {
+        throw invalid_parameter(
+            "table", where, "a `table --rows ceiling` CSV",
+            "has " + quoted_text(text) + " in column " + needed[k] + ", not a number");
+      }
     }
     rows.push_back({values[0], values[1], values[2], values[3]});
   }

@@ -11,16 +11,6 @@ namespace {
 
 constexpr double min_snr_db = -20, max_snr_db = 40, max_ratio_db = 30;
 
-// Mirrored pieces, bit for bit.
-bool is_odd(const PiecewiseAffineEncoder& map) {
-  const std::vector<AffinePiece>& p = map.pieces();
-  for (std::size_t j = 0; j < p.size(); ++j) {
-    const AffinePiece& m = p[p.size() - 1 - j];
-    if (p[j].lower != -m.upper || p[j].offset != -m.offset || p[j].slope != m.slope) return false;
-  }
-  return true;
-}
-
 }  // namespace
 
 void CeilingRequest::validate() const {
@@ -93,7 +83,7 @@ Json to_json(const CeilingReport& report, Detail detail) {
               {"sdr_two_sided", two_sided},
               {"gap_to_bound_db", to_db(two_sided / r.sdr)},
               {"pieces", pieces.size()},
-              {"symmetry", is_odd(r.encoder) ? "odd" : "none"},
+              {"symmetry", r.encoder.is_odd() ? "odd" : "none"},
               {"min_slope", min_slope},
               {"max_slope", max_slope},
               {"best_start", r.best_start},

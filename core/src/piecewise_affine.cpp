@@ -70,6 +70,16 @@ double PiecewiseAffineEncoder::operator()(double x) const {
   return piece.offset + piece.slope * x;
 }
 
+bool PiecewiseAffineEncoder::is_odd() const noexcept {
+  for (std::size_t j = 0, k = pieces_.size() - 1; j <= k; ++j, --k) {
+    const AffinePiece &low = pieces_[j], &high = pieces_[k];
+    if (low.lower != -high.upper || low.offset != -high.offset || low.slope != high.slope)
+      return false;
+    if (k == 0) break;
+  }
+  return true;
+}
+
 PiecewiseAffineEncoder PiecewiseAffineEncoder::scaled(double factor) const {
   PiecewiseAffineEncoder out = *this;
   for (AffinePiece& piece : out.pieces_) {

@@ -214,12 +214,10 @@ class Iteration {
         }
         double shift = 0;
         if (best > 0 && best < candidates - 1) {
-          const double b0 = grid.b(best + first - 1), b1 = grid.b(best + first),
-                       b2 = grid.b(best + first + 1);
+          const double b0 = grid.b(best + first - 1), b2 = grid.b(best + first + 1);
           const double c0 = d[best - 1] + lambda * b0 * b0, c2 = d[best + 1] + lambda * b2 * b2;
           const double curvature = c0 - 2 * best_cost + c2;
           if (curvature > 0) shift = std::clamp(0.5 * (c0 - c2) / curvature, -0.5, 0.5);
-          (void)b1;
         }
         next[i] = grid.b(best + first) + shift * grid.step;
       }

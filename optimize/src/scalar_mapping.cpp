@@ -135,9 +135,10 @@ ScalarMappingResult best_scalar_mapping(const Setting& setting,
     }
   };
   if (best != nullptr) evaluate(best->map.encoder(), best->start.name);
-  const double support =
-      std::min(modulo_support, modulo.delta * (half_pieces + 0.5) - 1e-9 * modulo.delta);
-  evaluate(detail::odd_map_from_modulo(modulo.encoder(), support).encoder(), "modulo optimum");
+  // The modulo optimum keeps all its cells (Delta >= 0.1 in the ceiling's range: at most 211),
+  // so that the answer is never below it whatever max_pieces is.
+  evaluate(detail::odd_map_from_modulo(modulo.encoder(), modulo_support).encoder(),
+           "modulo optimum");
   result.power = quadrature::encoder_power(result.encoder);
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
   return result;

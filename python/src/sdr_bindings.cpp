@@ -239,7 +239,8 @@ engine; the SDR is exact for the map returned. A local optimum, not a bound.
 snr_db          channel SNR in dB, in [-20, 40] (or snr=: linear)
 px              source power P_X > 0
 pz              SI noise power P_Z with P_X/P_Z in [-30, 30] dB, or instead si_correlation
-pieces          the most pieces of the map, in [1, 4095]
+pieces          the most pieces of the fitted maps, in [1, 4095] (the modulo optimum, when
+                nothing beats it, keeps all its cells)
 Returns a dict with the keys of `modjscc ceiling --json` (sdr, sdr_db, power, sdr_modulo,
 gap_db, sdr_two_sided, pieces, starts, the map as breakpoints, offsets and slopes of f on
 X/sqrt(P_X), ...) plus seconds. Scalars only. Seconds to tens of seconds.

@@ -51,7 +51,7 @@ class PiecewiseDistortion {
         sigma2_(sigma2),
         v_y_(s2 / (1 + s2)),
         sd_y_(std::sqrt(s2 / (1 + s2))),
-        odd_(is_odd(encoder)) {
+        odd_(encoder.is_odd()) {
     detail::piece_lines(pieces_, {0.0, v_y_, 1.0, sigma2_, 0.0}, lines_);
   }
 
@@ -111,17 +111,6 @@ class PiecewiseDistortion {
   bool over_budget() const { return static_cast<double>(work_.load()) > max_work; }
 
  private:
-  // Mirrored pieces, bit for bit: f(-x) = -f(x).
-  static bool is_odd(const PiecewiseAffineEncoder& encoder) {
-    const std::vector<AffinePiece>& p = encoder.pieces();
-    for (std::size_t j = 0, k = p.size() - 1; j <= k; ++j, --k) {
-      if (p[j].lower != -p[k].upper || p[j].offset != -p[k].offset || p[j].slope != p[k].slope)
-        return false;
-      if (k == 0) break;
-    }
-    return true;
-  }
-
   // The pieces [first, last) that meet mu_y +- piece_reach sd_y.
   std::pair<std::size_t, std::size_t> pieces_near(double mu_y) const {
     const double lower = mu_y - piece_reach * sd_y_, upper = mu_y + piece_reach * sd_y_;

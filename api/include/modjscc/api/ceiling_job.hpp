@@ -11,7 +11,8 @@ namespace modjscc::api {
 
 struct CeilingRequest {
   SettingRequest setting;
-  /// The most pieces of the map, in [1, 4095].
+  /// The most pieces of the fitted maps, in [1, 4095] (the modulo optimum, when it wins, keeps
+  /// its cells).
   long pieces = optimize::ScalarMappingOptions{}.max_pieces;
 
   /// Throws invalid_parameter outside the search's range: SNR in [-20, 40] dB and P_X/P_Z in

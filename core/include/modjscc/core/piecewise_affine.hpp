@@ -47,6 +47,10 @@ class PiecewiseAffineEncoder {
   /// f(x).
   double operator()(double x) const;
 
+  /// Whether f(-x) = -f(x) holds piece by piece, bit for bit (mirrored ends, negated offsets,
+  /// equal slopes).
+  bool is_odd() const noexcept;
+
   /// The same encoder with every offset and slope times `factor` (power times factor^2).
   PiecewiseAffineEncoder scaled(double factor) const;
 

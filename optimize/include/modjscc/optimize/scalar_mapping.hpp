@@ -18,8 +18,9 @@
 namespace modjscc::optimize {
 
 struct ScalarMappingOptions {
-  /// The most pieces of the reported map (odd: 2 m + 1 pieces with m on each side), in [1,
-  /// PiecewiseAffineEncoder::max_pieces].
+  /// The most pieces of the maps the search fits (odd: 2 m + 1 pieces with m on each side), in
+  /// [1, PiecewiseAffineEncoder::max_pieces]. The modulo optimum, when nothing beats it, is
+  /// reported with all its cells within |x| <= 10.5.
   int max_pieces = 129;
   /// Source grid of the iteration: points (odd, at least 201) over |x| <= 6.
   int grid_points = 2001;
