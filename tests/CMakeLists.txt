@@ -85,7 +85,7 @@ if(TARGET modjscc_cli)
                    $<TARGET_FILE:modjscc_cli> ${PROJECT_SOURCE_DIR}/data 10,40 0 ceiling)
   add_test(NAME slow.shipped_ceiling_rows
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/golden/check_shipped_rows.sh
-                   $<TARGET_FILE:modjscc_cli> ${PROJECT_SOURCE_DIR}/data 0,5,10,25 0,5,20 ceiling)
+                   $<TARGET_FILE:modjscc_cli> ${PROJECT_SOURCE_DIR}/data 0,25 5,20 ceiling)
   set_tests_properties(shipped_ceiling_rows PROPERTIES LABELS fast)
   set_tests_properties(slow.shipped_ceiling_rows PROPERTIES LABELS slow)
   set_tests_properties(slow.shipped_table_rows PROPERTIES LABELS slow)

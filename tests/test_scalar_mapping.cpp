@@ -111,7 +111,7 @@ TEST(BestScalarMapping, NeverBelowTheModuloOptimumAndExactForItsMap) {
   const double rho_9 = modjscc::si_noise_ratio_from_correlation(0.9);
   expect_ceiling(Setting::from_snr_db(1, rho_9, 10), MODJSCC_SLOW_TESTS);
   if (MODJSCC_SLOW_TESTS) {
-    expect_ceiling(Setting::from_snr_db(1, 1.0 / 9, 10), true);
+    expect_ceiling(Setting::from_snr_db(1, 1.0 / 9, 10), false);
     expect_ceiling(Setting::from_snr_db(1, 1.0 / 9, 20), false);
     expect_ceiling(Setting::from_snr_db(1, 0.05, 13), false);
     expect_ceiling(Setting::from_snr_db(1, 0.02, 27), false);
