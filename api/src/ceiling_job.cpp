@@ -7,23 +7,17 @@
 #include "modjscc/core/invalid_parameter.hpp"
 
 namespace modjscc::api {
-namespace {
-
-constexpr double min_snr_db = -20, max_snr_db = 40, max_ratio_db = 30;
-
-}  // namespace
-
 void CeilingRequest::validate() const {
   setting.validate();
   const double snr_db = to_db(channel_snr(setting.snr_db, setting.snr));
-  if (!(snr_db >= min_snr_db - 1e-9 && snr_db <= max_snr_db + 1e-9)) {
+  if (!(snr_db >= ceiling_min_snr_db - 1e-9 && snr_db <= ceiling_max_snr_db + 1e-9)) {
     if (setting.snr_db)
       throw invalid_parameter("snr_db", *setting.snr_db, "[-20, 40] for the ceiling");
     throw invalid_parameter("snr", *setting.snr, "[0.01, 1e4] for the ceiling");
   }
   const double ratio_db =
       to_db(setting.px / si_noise_power(setting.px, setting.pz, setting.si_correlation));
-  if (!(std::abs(ratio_db) <= max_ratio_db + 1e-9)) {
+  if (!(std::abs(ratio_db) <= ceiling_max_ratio_db + 1e-9)) {
     if (setting.pz)
       throw invalid_parameter("pz", *setting.pz,
                               "[1e-3, 1e3] x " + parameter_name("px") + " = " +

@@ -15,8 +15,9 @@ void TableRequest::validate() const {
     if (grid->empty()) throw missing_parameter(parameter_name(name) + " has no values");
     // The optimizer's range (require_optimizable), or the ceiling's.
     const bool ceiling = rows == TableRows::ceiling;
-    const double lowest = ceiling ? (grid == &snr_db ? -20 : -30) : -300;
-    const double highest = grid == &snr_db ? 40 : (ceiling ? 30 : 60);
+    const double lowest =
+        ceiling ? (grid == &snr_db ? ceiling_min_snr_db : -ceiling_max_ratio_db) : -300;
+    const double highest = grid == &snr_db ? 40 : (ceiling ? ceiling_max_ratio_db : 60);
     for (double value : *grid)
       if (!(value >= lowest && value <= highest))
         throw invalid_parameter(name, value,

@@ -44,6 +44,20 @@ double unit_power_sdr(const OddMap& map, const Setting& setting, double toleranc
   }
 }
 
+ExactMap best_exact(const std::vector<PiecewiseAffineEncoder>& maps, const Setting& setting,
+                    double tolerance, bool parallel) {
+  quadrature::SdrOptions options;
+  options.relative_tolerance = tolerance;
+  options.parallel = parallel;
+  ExactMap best;
+  for (std::size_t k = 0; k < maps.size(); ++k) {
+    PiecewiseAffineEncoder unit = unit_power(maps[k]);
+    const quadrature::SdrResult r = quadrature::sdr_piecewise(unit, setting, options);
+    if (k == 0 || r.sdr > best.sdr.sdr) best = {std::move(unit), r, k};
+  }
+  return best;
+}
+
 namespace {
 
 constexpr double max_width = 12, min_width = 1e-3, max_offset = 60, max_slope = 1e3;

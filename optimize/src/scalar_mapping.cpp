@@ -3,8 +3,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <exception>
-#include <limits>
 
 #include "map_fit.hpp"
 #include "map_polish.hpp"
@@ -121,24 +119,19 @@ ScalarMappingResult best_scalar_mapping(const Setting& setting,
     result.starts.push_back(c.start);
     if (c.start.sdr > 0 && (best == nullptr || c.start.sdr > best->start.sdr)) best = &c;
   }
-  quadrature::SdrOptions final_options;
-  final_options.relative_tolerance = options.final_tolerance;
-  final_options.parallel = options.parallel;
-  const auto evaluate = [&](const PiecewiseAffineEncoder& encoder, const std::string& name) {
-    const PiecewiseAffineEncoder unit = detail::unit_power(encoder);
-    const quadrature::SdrResult r = quadrature::sdr_piecewise(unit, setting, final_options);
-    if (r.sdr > result.sdr) {
-      result.encoder = unit;
-      result.best_start = name;
-      result.sdr = r.sdr;
-      result.sdr_error_estimate = r.error_estimate;
-    }
-  };
-  if (best != nullptr) evaluate(best->map.encoder(), best->start.name);
   // The modulo optimum keeps all its cells (Delta >= 0.1 in the ceiling's range: at most 211),
   // so that the answer is never below it whatever max_pieces is.
-  evaluate(detail::odd_map_from_modulo(modulo.encoder(), modulo_support).encoder(),
-           "modulo optimum");
+  std::vector<PiecewiseAffineEncoder> finalists;
+  std::vector<std::string> names;
+  if (best != nullptr) finalists.push_back(best->map.encoder()), names.push_back(best->start.name);
+  finalists.push_back(detail::odd_map_from_modulo(modulo.encoder(), modulo_support).encoder());
+  names.push_back("modulo optimum");
+  const detail::ExactMap answer =
+      detail::best_exact(finalists, setting, options.final_tolerance, options.parallel);
+  result.encoder = answer.encoder;
+  result.best_start = names[answer.index];
+  result.sdr = answer.sdr.sdr;
+  result.sdr_error_estimate = answer.sdr.error_estimate;
   result.power = quadrature::encoder_power(result.encoder);
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
   return result;

@@ -39,18 +39,11 @@ SlopedFamilyResult optimize_sloped(const Setting& setting, const SlopedFamilyOpt
                       options.polish_evaluations, options.polish_tolerance, options.parallel},
                      setting, sdr, result.evaluations);
   // The search's best against the modulo optimum itself, both exactly.
-  quadrature::SdrOptions final_options;
-  final_options.relative_tolerance = options.final_tolerance;
-  final_options.parallel = options.parallel;
-  for (const detail::OddMap* map : {&sloped, &modulo}) {
-    const PiecewiseAffineEncoder unit = detail::unit_power(map->encoder());
-    const quadrature::SdrResult r = quadrature::sdr_piecewise(unit, setting, final_options);
-    if (r.sdr > result.sdr) {
-      result.encoder = unit;
-      result.sdr = r.sdr;
-      result.sdr_error_estimate = r.error_estimate;
-    }
-  }
+  const detail::ExactMap best = detail::best_exact({sloped.encoder(), modulo.encoder()}, setting,
+                                                   options.final_tolerance, options.parallel);
+  result.encoder = best.encoder;
+  result.sdr = best.sdr.sdr;
+  result.sdr_error_estimate = best.sdr.error_estimate;
   result.power = quadrature::encoder_power(result.encoder);
   // Cells 0..central_cells of the unit-power map (its pieces are the cells, in order).
   const std::vector<AffinePiece>& pieces = result.encoder.pieces();

@@ -9,6 +9,10 @@
 
 namespace modjscc::api {
 
+/// The ceiling's range: SNR in [-20, 40] dB and P_X/P_Z in [-30, 30] dB (the source grid
+/// resolves the SI up to there). The `ceiling` job and ceiling rows of `table` check it.
+constexpr double ceiling_min_snr_db = -20, ceiling_max_snr_db = 40, ceiling_max_ratio_db = 30;
+
 struct CeilingRequest {
   SettingRequest setting;
   /// The most pieces of the fitted maps, in [1, 4095] (the modulo optimum, when it wins, keeps
