@@ -1,6 +1,11 @@
-# GoogleTest suite. Fast tests carry the CTest label "fast", the long validations "slow":
-#   ctest -L fast        (the default check, about a minute)
-#   ctest -L slow        (the independent-reference sweep and long Monte Carlo runs)
+# The test suite. Every test carries a CTest label, and the label says where it runs:
+#   fast    the contributor suite, scripts/test.sh (ctest -L '^fast$'), run before each commit
+#   slow    the long validations and campaigns (the independent-reference sweep, long Monte
+#           Carlo runs, brute-force scans, shipped rows recomputed, the slow fuzz campaign)
+#   slurm   the one-node Slurm cluster
+# .ci/run runs every label other than fast as a step of its own (and any unlabelled test), so a
+# new label needs no change there. A test that grows past the contributor's budget moves to a
+# CI label; it is not made smaller.
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
@@ -58,6 +63,10 @@ endforeach()
 add_test(NAME docs_self_contained
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_docs_self_contained.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(docs_self_contained PROPERTIES LABELS fast)
+# ... and the check itself catches what it should, and only that.
+add_test(NAME docs_self_contained_catches
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_docs_self_contained_catches.sh)
+set_tests_properties(docs_self_contained_catches PROPERTIES LABELS fast)
 
 # The command-line tool, run as a user would (only when it is built).
 if(TARGET modjscc_cli)
@@ -130,7 +139,7 @@ if(TARGET modjscc_cli)
   # invocations of every subcommand and every function of the module, each outcome judged. The
   # Python share runs when the module is built (the python/ folder comes after this one, hence
   # the option rather than the target). On the 2-core machine alone: 2000 cases 17 s, 10^5
-  # cases 218 s; the slow campaign runs 3·10^4.
+  # cases 218 s (the slow campaign, a CI step).
   if(DEFINED Python_EXECUTABLE)
     set(fuzz_python ${Python_EXECUTABLE})
   else()
@@ -149,10 +158,10 @@ if(TARGET modjscc_cli)
            --python-path $<TARGET_FILE_DIR:modjscc_python>)
     endif()
     add_test(NAME fuzz_faces COMMAND ${fuzz_command} --cases 2000)
-    add_test(NAME slow.fuzz_faces COMMAND ${fuzz_command} --cases 30000)
+    add_test(NAME slow.fuzz_faces COMMAND ${fuzz_command} --cases 100000)
     set_tests_properties(fuzz_faces PROPERTIES LABELS fast TIMEOUT 300)
     # COST: the longest tests start first (a clean build has no timings of its own).
-    set_tests_properties(slow.fuzz_faces PROPERTIES LABELS slow TIMEOUT 1200 COST 400)
+    set_tests_properties(slow.fuzz_faces PROPERTIES LABELS slow TIMEOUT 3600 COST 400)
   endif()
 endif()
 

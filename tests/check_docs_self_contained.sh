@@ -1,8 +1,14 @@
 #!/usr/bin/env bash
 # The README, data/README.md and docs/*.md of a clean clone must refer to nothing outside the
-# repository: no mention of the project's private notes (the word SPEC, as in SPEC.md or
-# "SPEC §2") or of the folder beside the clone (../shared), and every relative Markdown link
-# `](path)` must name a file or folder inside the repository that exists.
+# repository and describe the product, not how it was made:
+# - no mention of the project's private notes (the word SPEC, as in SPEC.md or "SPEC §2"), of a
+#   section sign (§: a reference to numbered notes the reader does not have; the paper's
+#   sections are "Sec. N") or of the folder beside the clone (../shared);
+# - no words of the development process: issue(s), session(s), agent(s), "this round" and the
+#   like ("the last round", "round 3"), "trimmed since", TODO, FIXME; the ordinary senses of
+#   round stay allowed (round(x/Delta), rounded, rounding, round-off, round trip, "in rounds");
+# - every relative Markdown link `](path)` must name a file or folder inside the repository that
+#   exists.
 # Usage: check_docs_self_contained.sh [REPOSITORY_ROOT]   (default: this script's ../)
 # Prints each problem as FILE:LINE: reason, and exits 1 if there is any.
 set -uo pipefail
@@ -31,6 +37,17 @@ for file in "${files[@]}"; do
   while IFS=: read -r line _; do
     problem "$file" "$line" "refers to ../shared, outside the repository"
   done < <(grep -nF '../shared' "$file")
+  while IFS=: read -r line _; do
+    problem "$file" "$line" "has a section sign (§): name the page or the paper's Sec. N instead"
+  done < <(grep -nF '§' "$file")
+  # Development words, case-insensitive, as words (not "issued", "rounded", "round(").
+  development='\b(issues?|sessions?|agents?|todo|fixme)\b'
+  development+='|\b(this|that|the last|the previous|the next|an earlier|a later|each|every) round\b'
+  development+='|\bround [0-9]|\b(trimmed|cut|shrunk) since\b|\bsince (trimmed|cut)\b'
+  while IFS=: read -r line text; do
+    word=$(grep -oiE "$development" <<<"$text" | head -n 1)
+    problem "$file" "$line" "uses a word of the development process ('$word'): describe the product"
+  done < <(grep -niE "$development" "$file")
 
   # Relative links: ](target) or ](target "title"); web links and in-page anchors are not files.
   dir=$(dirname "$file")

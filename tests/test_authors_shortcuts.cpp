@@ -88,10 +88,34 @@ TEST(AuthorsShortcuts, KnownReferenceIsTheOnePointReferenceRange) {
 TEST(AuthorsShortcuts, TrackingCostAddsTheStateLevelAndTheControl) {
   // q X^2 + r U^2 around X ~ R = 10 is far above q (X - R)^2.
   SimulationOptions o = linear_sensor(Scheme::tracking, Scaling::worst_case, 64, 100);
+  o.shortcuts.tracking_cost = simulate::TrackingCost::tracking_error;
   const double error = simulate_closed_loop(fig5, si, o).cost_mean.back();
   o.shortcuts.tracking_cost = simulate::TrackingCost::state_and_control;
   const double level = simulate_closed_loop(fig5, si, o).cost_mean.back();
   EXPECT_GT(level, error + 0.5 * 5 * 100);
+}
+
+TEST(AuthorsShortcuts, TrackingCostIsTheAugmentedStatePartFromThePapersStart) {
+  // The scheme as stated: z^T Q z = q X^2 + q eta^2 with eta_1 = etahat_1 = R. At t = 1,
+  // X_1 = W_0 and eta_1 = R exactly, so the first stage costs q (W_0^2 + R^2); started at
+  // eta_1 = 0 instead, the same draws cost exactly q R^2 less. The tracking error's first stage,
+  // q (W_0 - R)^2, has the same expectation q (sigma_W^2 + R^2).
+  constexpr int runs = 4096;
+  SimulationOptions o = linear_sensor(Scheme::tracking, Scaling::worst_case, runs, 3);
+  ASSERT_EQ(o.shortcuts.tracking_cost, simulate::TrackingCost::augmented_state);
+  ASSERT_EQ(o.shortcuts.eta_start, simulate::EtaStart::reference);
+  const double q = fig5.q(), R = o.reference, expected = q * (fig5.sigma_w2() + R * R);
+  const SimulationResult stated = simulate_closed_loop(fig5, si, o);
+  EXPECT_NEAR(stated.cost_mean[0], expected, 4 * stated.cost_stderr[0]);
+  o.shortcuts.eta_start = simulate::EtaStart::zero;
+  const SimulationResult from_zero = simulate_closed_loop(fig5, si, o);
+  EXPECT_NEAR(stated.cost_mean[0] - from_zero.cost_mean[0], q * R * R, 1e-9 * q * R * R);
+  o.shortcuts.eta_start = simulate::EtaStart::reference;
+  o.shortcuts.tracking_cost = simulate::TrackingCost::tracking_error;
+  const SimulationResult error = simulate_closed_loop(fig5, si, o);
+  EXPECT_NEAR(error.cost_mean[0], expected, 4 * error.cost_stderr[0]);
+  // Later stages add q eta_t^2, eta near its equilibrium (about 28.6 here): far above the error.
+  EXPECT_GT(stated.cost_mean[2], error.cost_mean[2] + q * R * R);
 }
 
 TEST(AuthorsShortcuts, SharedDrawsGiveEveryRunTheSamePowerSequence) {

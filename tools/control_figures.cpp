@@ -111,6 +111,23 @@ std::vector<std::string> legend_titles(const api::FigurePanel& panel) {
   return titles;
 }
 
+// What the panel's curves average: the cost's name for the y axis and its terminal term at
+// T + 1 (Scheme 5 reports the cost Shortcuts::tracking_cost names; the curves of a panel agree).
+struct CostWords {
+  std::string axis, terminal;
+};
+CostWords cost_words(const api::FigurePanel& panel) {
+  for (const api::FigureCurve& curve : panel.curves) {
+    const simulate::SimulationOptions& o = curve.report.plan.options;
+    if (o.scheme != simulate::Scheme::tracking) continue;
+    if (o.shortcuts.tracking_cost == simulate::TrackingCost::augmented_state)
+      return {"average state cost J̄_t of q X² + q η² (dB)", "q X_{T+1}² + q η_{T+1}²"};
+    if (o.shortcuts.tracking_cost == simulate::TrackingCost::tracking_error)
+      return {"average tracking cost J̄_t of q (X - R)² (dB)", "q (X_{T+1} - R)²"};
+  }
+  return {"average cost J̄_t (dB)", "q X_{T+1}²"};
+}
+
 // The y range of the curves after their first 5% of steps (the levels, not the start-up: a
 // loop started at X_1 = 0 begins tens of dB below its level).
 std::pair<double, double> level_range(const api::FigurePanel& panel) {
@@ -139,8 +156,9 @@ std::string script_body(const GnuplotFigure& figure, const api::FigurePanel& pan
   }
   const std::string title =
       wrapped(panel.title) + (panel.verdict.empty() ? "" : "\n" + wrapped(panel.verdict));
+  const CostWords cost = cost_words(panel);
   script << "set title " << gnuplot_quoted(title) << " noenhanced\n"
-         << "set xlabel 't'\nset ylabel 'average cost J̄_t (dB)' noenhanced\nset grid\n"
+         << "set xlabel 't'\nset ylabel " << gnuplot_quoted(cost.axis) << " noenhanced\nset grid\n"
          << "set key below maxcols 1 noenhanced title 'shaded: 95% bands, mean ± 1.96 standard "
             "errors ("
          << runs << " runs)'\n"
@@ -150,9 +168,11 @@ std::string script_body(const GnuplotFigure& figure, const api::FigurePanel& pan
   if (horizon > 1)  // the running average takes the terminal cost at its last step
     script << "set arrow from " << horizon << ", graph 0 to " << horizon
            << ", graph 1 nohead front dt (4,4) lw 1.5 lc rgb '#555555'\n"
-           << "set label 't = T: the terminal cost q X_{T+1}² enters J̄_T here (the last step)' "
-              "at "
-           << horizon << ", graph 0.03 right offset -1,0 noenhanced textcolor rgb '#555555'\n";
+           << "set label "
+           << gnuplot_quoted("t = T: the terminal cost " + cost.terminal +
+                             " enters J̄_T here (the last step)")
+           << " at " << horizon
+           << ", graph 0.03 right offset -1,0 noenhanced textcolor rgb '#555555'\n";
   std::vector<int> mean_column;
   int column = 2;
   for (const api::FigureCurve& curve : panel.curves) {

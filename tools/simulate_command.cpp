@@ -172,9 +172,11 @@ void add_simulate_command(CLI::App& app, std::shared_ptr<SimulateFlags> flags) {
       ->default_str("10");
   add_range(*command, "r_range", request.r_range,
             "Scheme 5: the sensor's range of R_t, as factors LOW,HIGH of R_t");
-  add_choice<simulate::MseUpdate>(*command, "mse_update", request.mse_update,
-                                  "Scheme 3's P_{t|t}: sdr (the scheme as stated) or authors "
-                                  "(the linear MSE lowered by 1 dB, as the authors' code did)")
+  add_choice<simulate::MseUpdate>(
+      *command, "mse_update", request.mse_update,
+      "Scheme 3's P_{t|t}: sdr (the scheme as stated) or authors "
+      "(the linear MSE times 10^(-1/20), i.e. lowered by 0.5 dB, as the "
+      "authors' code did)")
       ->default_str("sdr");
   add_choice<simulate::DecoderPrior>(
       *command, "decoder_prior", request.decoder_prior,

@@ -70,12 +70,12 @@ std::vector<Curve> fig3_curves(const ModuloEncoder& optimized) {
   published.encoder = exact.encoder = caption_encoder;
   published.mse_update = simulate::MseUpdate::linear_minus_1db;
   best.encoder = optimized;
-  return {
-      {"two_sided", "Scheme 1, two-sided SI (benchmark)", scheme(Scheme::two_sided)},
-      {"linear", "Scheme 2, linear", scheme(Scheme::linear)},
-      {"modulo_published", "Scheme 3 as published (linear MSE - 1 dB recursion)", published, true},
-      {"modulo_caption", "Scheme 3, caption's tuple", exact},
-      {"modulo_optimized", "Scheme 3, optimized coefficients", best}};
+  return {{"two_sided", "Scheme 1, two-sided SI (benchmark)", scheme(Scheme::two_sided)},
+          {"linear", "Scheme 2, linear", scheme(Scheme::linear)},
+          {"modulo_published", "Scheme 3 as published (linear MSE - 0.5 dB recursion)", published,
+           true},
+          {"modulo_caption", "Scheme 3, caption's tuple", exact},
+          {"modulo_optimized", "Scheme 3, optimized coefficients", best}};
 }
 
 const ControlSetup fig3_setup(2, 1, from_db(6), 5, 1);
@@ -121,7 +121,8 @@ std::vector<Curve> stated_curves(Curve benchmark, Scheme which, const GainRangeC
   return curves;
 }
 
-// ---- Figs. 4-5: as published (docs/paper-differences.md) ---------------------------------------------------
+// ---- Figs. 4-5: as published (docs/paper-differences.md)
+// ---------------------------------------------------
 
 // The levels (dB) of the published figures at t = 100 and t = 128, read from the vector
 // paths of the authors' EPS files (ControlUncertain_Q5R1_SI09_Combined.eps and
@@ -333,7 +334,8 @@ std::vector<std::string> fig3_notes(const FigurePanel& panel) {
     const auto& exact = exact_curve->report.result;
     lines.push_back(
         "note: the published modulo curve's Kalman recursion assumed the linear scheme's "
-        "P_{t|t} lowered by 1 dB instead of computing the modulo code's SDR. At t = " +
+        "P_{t|t} times 10^(-1/20) (0.5 dB lower) instead of computing the modulo code's SDR. "
+        "At t = " +
         std::to_string(shortcut.cost_mean.size()) + ": modulo_published " + level_text(shortcut) +
         " against the exact scheme modulo_caption " + level_text(exact) +
         format(": %+.3f dB", to_db(shortcut.cost_mean.back()) - to_db(exact.cost_mean.back())));

@@ -84,13 +84,14 @@ const std::vector<Definition>& definitions() {
                     "code drew r X_t/sqrt(P_X) + sqrt(1-r^2) N(0,1), r^2 = 1 - P_{t|t-1}/P_X)",
                     [](const SchemeTraits&) { return true; }),
       choice_switch("tracking_cost", &Shortcuts::tracking_cost,
-                    "Scheme 5: the cost reported, tracking-error (q (X_t - R_t)^2, the state part "
-                    "the paper says Fig. 5 plots) or state-and-control (q X_t^2 + r U_t^2, what "
+                    "Scheme 5: the cost reported, augmented-state (q X_t^2 + q eta_t^2, the state "
+                    "part z^T Q z, Q = q I, that the paper says Fig. 5 plots), tracking-error "
+                    "(q (X_t - R_t)^2, an option) or state-and-control (q X_t^2 + r U_t^2, what "
                     "Fig. 5's code plotted)",
                     [](const SchemeTraits& t) { return t.uses_reference; }),
       choice_switch("eta_start", &Shortcuts::eta_start,
-                    "Scheme 5: the integral state eta_1, zero or reference (R, as Fig. 5's code "
-                    "started it)",
+                    "Scheme 5: the integral state and its estimate at t = 1, reference (R: the "
+                    "paper's eta_0 = etahat_0 = R_0, as Fig. 5's code started it too) or zero",
                     [](const SchemeTraits& t) { return t.uses_reference; }),
       choice_switch("draw", &Shortcuts::draw,
                     "randomized scaling: per-run (each run its own L'_t draws) or shared (one "

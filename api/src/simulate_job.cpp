@@ -61,6 +61,19 @@ void require_read_options(const SimulateRequest& r) {
                                  scheme_words(r, traits) + " does not use");
 }
 
+// Scheme 5's stage cost, as a formula.
+std::string tracking_cost_words(simulate::TrackingCost cost) {
+  switch (cost) {
+    case simulate::TrackingCost::augmented_state:
+      return "q X_t^2 + q eta_t^2 (the state part, Q = q I)";
+    case simulate::TrackingCost::tracking_error:
+      return "q (X_t - R_t)^2";
+    case simulate::TrackingCost::state_and_control:
+      break;
+  }
+  return "q X_t^2 + r U_t^2";
+}
+
 std::string number17(double value) {
   char buffer[40];
   std::snprintf(buffer, sizeof buffer, "%.17g", value);
@@ -161,11 +174,13 @@ std::string describe(const SimulationPlan& plan) {
         << ", E[A^2] = " << quadrature::encoder_power(*options.encoder);
     out.precision(6);
   }
+  if (options.scheme == Scheme::tracking)
+    out << " | cost " << tracking_cost_words(options.shortcuts.tracking_cost);
   if (options.shortcuts.any())
     out << " | the authors' shortcuts: " << describe_shortcuts(options.shortcuts);
   if (options.scheme == Scheme::modulo &&
       options.mse_update == simulate::MseUpdate::linear_minus_1db)
-    out << " | P_{t|t}: the authors' shortcut, linear MSE lowered by 1 dB";
+    out << " | P_{t|t}: the authors' shortcut, linear MSE times 10^(-1/20) (0.5 dB)";
   out << " | runs " << options.runs;
   if (options.target_stderr)
     out << " at most, until the stderr of Jbar_T <= " << *options.target_stderr

@@ -208,7 +208,8 @@ control_weight_range
 reference       Scheme 5: the reference R_t (10)
 r_range         Scheme 5 with the modulo or linear code: the sensor's range of R_t as factors
                 (low, high) (1/3, 3)
-mse_update      Scheme 3's P_{t|t}: "sdr" (default) or "authors" (linear MSE lowered by 1 dB)
+mse_update      Scheme 3's P_{t|t}: "sdr" (default) or "authors" (the linear MSE times
+                10^(-1/20), i.e. lowered by 0.5 dB)
 px_recursion    Schemes 4-5 with the modulo or linear code: the P_X the sensor scales by,
                 "compound" (default: the paper's recursion from its own previous P_X),
                 "current_step" (the assumed gain for this step only, from the true past) or

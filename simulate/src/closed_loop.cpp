@@ -98,7 +98,7 @@ std::string prediction_kind(const SimulationOptions& o, const SchemeTraits& trai
     case Scheme::modulo:
       return o.mse_update == MseUpdate::sdr
                  ? "Theorem 1's Gaussian approximation: P_{t|t} = P_{t|t-1}/SDR"
-                 : "the authors' recursion: the linear scheme's P_{t|t} lowered by 1 dB";
+                 : "the authors' recursion: the linear scheme's P_{t|t} times 10^(-1/20) (0.5 dB)";
     case Scheme::uncertain:
       if (traits.code == SensorCode::linear && o.scaling == Scaling::worst_case &&
           o.decoder_prior == DecoderPrior::prediction)
@@ -169,7 +169,7 @@ bool Shortcuts::any() const {
   return first_state != FirstState::plant_noise || si_noise != SiNoise::prediction ||
          linear_mse_factor != 1 || modulo_mse != ModuloMse::posterior || power_factor != 1 ||
          reference_at_sensor != ReferenceAtSensor::range || decoder_si != DecoderSi::real ||
-         tracking_cost != TrackingCost::tracking_error || eta_start != EtaStart::zero ||
+         tracking_cost != TrackingCost::augmented_state || eta_start != EtaStart::reference ||
          draw != Draw::per_run;
 }
 

@@ -116,19 +116,20 @@ double LoopModel::noise_power(double predicted, double sensor_power) const {
 
 double LoopModel::closed_form_filtered_variance(const SharedVariances& v) const {
   const double p_x = sensor_power(v), pz = noise_power(v.predicted, p_x);
-  const double lowered_1db = std::pow(10.0, -1.0 / 20);  // the authors' "1 dB" was 10^(-1/20)
+  const double lowered_half_db = std::pow(10.0, -1.0 / 20);  // the authors' factor: 0.5 dB
   const bool without_si = std::isinf(pz);  // the two-sided code then sends like the linear one
   if (traits_.code == SensorCode::two_sided && !without_si)
     return two_sided_.filtered_variance(v.predicted, pz);
   if (traits_.code == SensorCode::modulo) {
     if (shortcuts().modulo_mse == ModuloMse::constant) {
-      // The normalized two-sided distortion at the SI of the prediction, lowered by "1 dB".
+      // The normalized linear distortion at the SI of the prediction, lowered by 0.5 dB.
       const double s2 = si_.si_noise_ratio(v.predicted), one_minus_rho2 = s2 / (1 + s2);
-      return lowered_1db * one_minus_rho2 / (1 + one_minus_rho2 * setup_.snr()) * setup_.sigma_w2();
+      return lowered_half_db * one_minus_rho2 / (1 + one_minus_rho2 * setup_.snr()) *
+             setup_.sigma_w2();
     }
     // ModuloMse::linear_minus_1db: P_{t|t-1} over the linear companion's 1 + SNR P'/P'_X.
     const LinearCompanion& c = *v.companion;
-    return lowered_1db * v.predicted * companion_filtered_variance(c) / c.predicted;
+    return lowered_half_db * v.predicted * companion_filtered_variance(c) / c.predicted;
   }
   const double p_enc = traits_.sends_innovation ? v.predicted : p_x;
   const double linear = without_si ? linear_.filtered_variance_without_si(v.predicted, p_enc)

@@ -102,7 +102,7 @@ class LoopModel {
   const SchemeTraits& traits() const { return traits_; }
   const Eigen::RowVector2d& gain(int t) const { return gains_[t]; }  // L_{t+1}
   double reference() const { return traits_.uses_reference ? options_.reference : 0.0; }
-  // Scheme 5's eta_1: 0, or R under EtaStart::reference.
+  // Scheme 5's eta_1 = etahat_1: R (EtaStart::reference, the paper's start) or 0.
   double eta_1() const {
     return options_.shortcuts.eta_start == EtaStart::reference ? reference() : 0.0;
   }

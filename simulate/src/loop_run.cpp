@@ -27,25 +27,25 @@ class LoopRun {
         shared_(model.initial_variances()),
         predicted_(model.setup().sigma_w2()) {
     if (model.shortcuts().first_state == FirstState::zero) x_ = 0;  // W_0 drawn all the same
-    eta_estimate_ = model.eta_1();
+    eta_ = eta_estimate_ = model.eta_1();
   }
 
   // Step t + 1 (t from 0): returns its stage cost and adds A_t^2 to the run's power.
   double step(int t);
-  // The terminal cost at X_{T+1}.
-  double terminal_cost() const { return stage_cost(x_, 0.0); }
+  // The terminal cost at z_{T+1} = (X_{T+1}, eta_{T+1}).
+  double terminal_cost() const { return stage_cost(x_, eta_, 0.0); }
   double power() const { return power_; }
 
  private:
   StepEstimate observe_and_decode(int t);
-  double stage_cost(double state, double control) const;
+  double stage_cost(double state, double eta, double control) const;
 
   const LoopModel& model_;
   const SdrSchedule& schedule_;
   std::uint64_t run_;
   double sigma_w_, channel_noise_sd_;  // sigma_W, 1/sqrt(SNR)
   RandomStream plant_, side_, channel_, scaling_;
-  double x_;                                  // X_t
+  double x_, eta_ = 0;                        // X_t, eta_t (Scheme 5)
   double prediction_ = 0, eta_estimate_ = 0;  // Xhat_{t|t-1}, etahat_t
   // What sensor and controller both compute (behind P_{X_t}), and the controller's own
   // P_{t|t-1}; the two differ only where the controller filters with its posterior variance.
@@ -54,12 +54,19 @@ class LoopRun {
   double power_ = 0;  // sum of A_t^2
 };
 
-double LoopRun::stage_cost(double state, double control) const {
+double LoopRun::stage_cost(double state, double eta, double control) const {
   const ControlSetup& setup = model_.setup();
-  if (model_.traits().uses_reference &&
-      model_.shortcuts().tracking_cost == TrackingCost::tracking_error) {
-    const double error = state - model_.reference();
-    return setup.q() * error * error;
+  if (model_.traits().uses_reference) {
+    switch (model_.shortcuts().tracking_cost) {
+      case TrackingCost::augmented_state:  // z^T Q z with Q = q I
+        return setup.q() * (state * state + eta * eta);
+      case TrackingCost::tracking_error: {
+        const double error = state - model_.reference();
+        return setup.q() * error * error;
+      }
+      case TrackingCost::state_and_control:
+        break;
+    }
   }
   return setup.q() * state * state + setup.r() * control * control;
 }
@@ -101,9 +108,10 @@ double LoopRun::step(int t) {
   const double filtered =
       model_.filters_with_posterior_variance() ? decoded.variance : shared_filtered;
   const double control = -model_.gain(t).dot(Eigen::Vector2d(decoded.mean, eta_estimate_));
-  const double cost = stage_cost(x_, control);
+  const double cost = stage_cost(x_, eta_, control);
   // Plant, controller and the shared recursion move to t + 1.
   const double lambda = model_.setup().lambda(), reference = model_.reference();
+  eta_ += reference - x_;
   x_ = lambda * x_ + sigma_w_ * plant_.normal() + control;
   eta_estimate_ += reference - decoded.mean;
   prediction_ = lambda * decoded.mean + control;

@@ -9,7 +9,9 @@
 namespace modjscc::simulate {
 namespace {
 
-const double one_db = std::pow(10.0, 0.1);
+// The authors' code (their Fig. 3) took the linear scheme's P_{t|t} times 10^(-1/20), i.e. its
+// SDR raised by 0.5 dB.
+const double authors_sdr_factor = std::pow(10.0, 1.0 / 20);
 
 // The modulo code's SDR at the SI ratio of P_{t|t-1}. Each ratio is computed once: with a fixed
 // ratio, or once P has settled, the ratio repeats exactly.
@@ -28,9 +30,9 @@ class ModuloSdr {
   double computed(double s2) const {
     const SimulationOptions& o = model_.options();
     const double snr = model_.setup().snr();
-    // The authors' code took the linear scheme's SDR raised by 1 dB instead.
+    // The authors' code took the linear scheme's SDR raised by 0.5 dB instead.
     if (model_.traits().uses_mse_update && o.mse_update == MseUpdate::linear_minus_1db)
-      return (1 + snr + 1 / s2) * one_db;
+      return (1 + snr + 1 / s2) * authors_sdr_factor;
     quadrature::SdrOptions accurate;
     accurate.relative_tolerance = 1e-10;
     return quadrature::sdr_modulo(*o.encoder, Setting(1.0, s2, snr), accurate).sdr;

@@ -31,7 +31,8 @@ enum class TableRows { optimum, ceiling };
 
 /// Which curves of `reproduce fig4|fig5` to draw (Fig. 3 has one set).
 enum class FigureMode {
-  published,  ///< the authors' code (docs/paper-differences.md): their gain range, draws, shortcuts, T and runs
+  published,  ///< the authors' code (docs/paper-differences.md): their gain range, draws,
+              ///< shortcuts, T and runs
   stated,     ///< the schemes as the paper states them, at the caption's and the authors' range
   both,
 };
@@ -136,14 +137,15 @@ struct Choices<simulate::ReferenceAtSensor> {
 };
 template <>
 struct Choices<simulate::TrackingCost> {
-  static constexpr std::array<Choice<simulate::TrackingCost>, 2> list{
-      {{simulate::TrackingCost::tracking_error, "tracking-error"},
+  static constexpr std::array<Choice<simulate::TrackingCost>, 3> list{
+      {{simulate::TrackingCost::augmented_state, "augmented-state"},
+       {simulate::TrackingCost::tracking_error, "tracking-error"},
        {simulate::TrackingCost::state_and_control, "state-and-control"}}};
 };
 template <>
 struct Choices<simulate::EtaStart> {
   static constexpr std::array<Choice<simulate::EtaStart>, 2> list{
-      {{simulate::EtaStart::zero, "zero"}, {simulate::EtaStart::reference, "reference"}}};
+      {{simulate::EtaStart::reference, "reference"}, {simulate::EtaStart::zero, "zero"}}};
 };
 template <>
 struct Choices<simulate::Draw> {

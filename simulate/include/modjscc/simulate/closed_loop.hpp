@@ -1,8 +1,8 @@
 #pragma once
 /// \file
-/// Closed-loop Monte Carlo of Schemes 1-5 (docs/schemes.md, paper Secs. IV-VI): R independent runs of
-/// T steps of plant, SI, sensor, channel and controller, averaged into the running cost
-/// Jbar_t with its standard error, next to the deterministic prediction where one exists.
+/// Closed-loop Monte Carlo of Schemes 1-5 (docs/schemes.md, paper Secs. IV-VI): R independent runs
+/// of T steps of plant, SI, sensor, channel and controller, averaged into the running cost Jbar_t
+/// with its standard error, next to the deterministic prediction where one exists.
 ///
 /// Each run draws from its own streams (random_streams.hpp) and runs are summed in run order,
 /// so the output is byte-identical for any number of OpenMP threads.
@@ -40,11 +40,13 @@ enum class Scaling {
 };
 /// Scheme 3's update of P_{t|t}.
 enum class MseUpdate {
-  sdr,               ///< P_{t|t-1} / SDR of the modulo code (the scheme as the paper states it)
-  linear_minus_1db,  ///< the linear scheme's P_{t|t} lowered by 1 dB (the authors' code)
+  sdr,  ///< P_{t|t-1} / SDR of the modulo code (the scheme as the paper states it)
+  /// the linear scheme's P_{t|t} times 10^(-1/20), i.e. lowered by 0.5 dB (the authors' code,
+  /// whose comments call it 1 dB)
+  linear_minus_1db,
 };
-/// Which P_{X_t} the sensor of Schemes 4-5 scales by (its power recursion, docs/schemes.md, run with
-/// the gain L' and reference R' it assumes).
+/// Which P_{X_t} the sensor of Schemes 4-5 scales by (its power recursion, docs/schemes.md, run
+/// with the gain L' and reference R' it assumes).
 enum class PxRecursion {
   compound,      ///< the paper's equation read literally: P_X from the sensor's own previous P_X
   current_step,  ///< the assumed L', R' for this step only, from the true past E[X_{t-1}^2]
@@ -56,9 +58,9 @@ enum class DecoderPrior {
   state_power,  ///< N(0, P_{X_t}), ignoring the controller's prediction (the authors' code)
 };
 
-/// The shortcuts the authors' code for Figs. 4-5 took (docs/paper-differences.md), each a switch of its own so
-/// that a curve can be drawn as published, one shortcut at a time, or as the paper states the
-/// scheme (every default). Which schemes read which switch: scheme_traits().
+/// The shortcuts the authors' code for Figs. 4-5 took (docs/paper-differences.md), each a switch of
+/// its own so that a curve can be drawn as published, one shortcut at a time, or as the paper
+/// states the scheme (every default). Which schemes read which switch: scheme_traits().
 enum class FirstState {
   plant_noise,  ///< X_1 = W_0 (the paper's X_0 = 0)
   zero,         ///< X_1 = 0 (Fig. 4's code: its running cost starts with a nearly free step)
@@ -73,7 +75,7 @@ enum class ModuloMse {
   posterior,         ///< the decoder's exact posterior variance (the scheme as stated)
   constant,          ///< 10^(-1/20) (1 - rho^2)/(1 + (1 - rho^2) SNR) sigma_W^2 (Fig. 4's code)
   linear_minus_1db,  ///< the linear code's MSE without SI, 1/(1/P_{t|t-1} + SNR/P_X), times
-                     ///< 10^(-1/20) (Fig. 5's code)
+                     ///< 10^(-1/20), i.e. lowered by 0.5 dB (Fig. 5's code)
 };
 /// What the controller's decoder gets as SI.
 enum class DecoderSi {
@@ -89,13 +91,18 @@ enum class ReferenceAtSensor {
 };
 /// The stage cost Scheme 5 reports.
 enum class TrackingCost {
-  tracking_error,     ///< q (X_t - R_t)^2, the state part the paper says Fig. 5 plots
+  /// z_t^T Q z_t = q X_t^2 + q eta_t^2 of the augmented state z = (X, eta), Q = q I: the state
+  /// part of the cost the controller minimizes, which the paper says its Fig. 5 plots
+  augmented_state,
+  /// q (X_t - R_t)^2, the tracking error alone (an option; the paper does not design for it)
+  tracking_error,
   state_and_control,  ///< q X_t^2 + r U_t^2 (what Fig. 5's code plotted)
 };
-/// Scheme 5's integral state at t = 1 (known to sensor and controller).
+/// Scheme 5's integral state eta_1 and its estimate at the loop's first step (t = 1, where
+/// X_1 = W_0), known to sensor and controller.
 enum class EtaStart {
-  zero,       ///< eta_1 = 0
-  reference,  ///< eta_1 = R (Fig. 5's code)
+  reference,  ///< eta_1 = etahat_1 = R: the paper's eta_0 = etahat_0 = R_0 (Fig. 5's code too)
+  zero,       ///< eta_1 = etahat_1 = 0
 };
 /// Who shares the randomized scaling's draws.
 enum class Draw {
@@ -114,9 +121,9 @@ struct Shortcuts {
   double power_factor = 1;
   ReferenceAtSensor reference_at_sensor = ReferenceAtSensor::range;  ///< Scheme 5, state-sending
   DecoderSi decoder_si = DecoderSi::real;
-  TrackingCost tracking_cost = TrackingCost::tracking_error;  ///< Scheme 5
-  EtaStart eta_start = EtaStart::zero;                        ///< Scheme 5
-  Draw draw = Draw::per_run;                                  ///< randomized scaling
+  TrackingCost tracking_cost = TrackingCost::augmented_state;  ///< Scheme 5
+  EtaStart eta_start = EtaStart::reference;                    ///< Scheme 5
+  Draw draw = Draw::per_run;                                   ///< randomized scaling
   /// True when any switch differs from the scheme as stated.
   bool any() const;
 };
@@ -153,8 +160,9 @@ struct SimulationOptions {
   FactorRange gain_range{1.0 / 3, 3.0};   ///< L_t in [low L_t, high L_t] (uses_scaling)
   /// Instead of gain_range (uses_scaling): the sensor's gains lie between the LQR gains of the
   /// control weights r' = high and r' = low (absolute weights), step by step, as the authors'
-  /// code for Figs. 4-5 derived them (docs/paper-differences.md); worst case takes the first (the smaller gain),
-  /// randomized a uniform point between the two (vectors for Scheme 5, one draw per step).
+  /// code for Figs. 4-5 derived them (docs/paper-differences.md); worst case takes the first (the
+  /// smaller gain), randomized a uniform point between the two (vectors for Scheme 5, one draw per
+  /// step).
   std::optional<FactorRange> control_weight_range;
   double reference = 10;                      ///< R_t (SchemeTraits::uses_reference)
   FactorRange reference_range{1.0 / 3, 3.0};  ///< R_t in [low R_t, high R_t] (uses_reference_range)
@@ -230,8 +238,9 @@ SchemeTraits scheme_traits(Scheme scheme, SensorCode code);
 SchemeTraits scheme_traits(const SimulationOptions& options);
 
 /// Jbar_t for t = 1..T over the runs: the running average of the stage costs q X_t^2 + r U_t^2
-/// (Scheme 5: the state part q (X_t - R_t)^2, as the paper's Fig. 5 plots), the terminal cost
-/// q X_{T+1}^2 (Scheme 5: q (X_{T+1} - R)^2) added at t = T.
+/// (Scheme 5: Shortcuts::tracking_cost, by default the state part q X_t^2 + q eta_t^2 that the
+/// paper's Fig. 5 plots), the terminal cost (the same stage cost at T + 1 without U) added at
+/// t = T.
 struct SimulationResult {
   std::vector<double> cost_mean;       ///< mean of Jbar_t over the runs
   std::vector<double> cost_stderr;     ///< its standard error (sample deviation / sqrt(R))
