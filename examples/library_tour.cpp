@@ -39,12 +39,13 @@ int main() {
   const ModuloEncoder g = table.at(/*snr_db*/ 12.3, /*px_over_pz_db*/ 7.8);  // unit power
   std::printf("table at (12.3 dB, 7.8 dB): (%.4f, %.4f, %.4f)\n", g.alpha(), g.beta(), g.delta());
 
-  // Steady-state costs: Theorem 2's bound and Theorem 1's with jointly optimized coefficients.
+  // Steady-state costs: Theorem 2's bound and Theorem 1's (its Gaussian approximation of the
+  // estimation error, docs/control.md) with jointly optimized coefficients.
   const ControlSetup plant(/*lambda*/ 2, /*sigma_W^2*/ 1, /*SNR*/ from_db(6), /*q*/ 5, /*r*/ 1);
   const SiModel si = SiModel::sensor_noise(0.125);
   const double impossibility = two_sided_steady_state(plant, si).cost;
   const auto modulo = optimize::optimal_modulo_steady_state(plant, si);
-  std::printf("steady state: no scheme below %.4f; the modulo scheme achieves %.4f\n",
+  std::printf("steady state: no scheme below %.4f; Theorem 1 for the modulo scheme %.4f\n",
               impossibility, modulo.state.cost);
   // Jbar_T of the three schemes for T = 1..100.
   const auto curves = optimize::horizon_costs(plant, si, 100, optimize::CoefficientSchedule::fixed);

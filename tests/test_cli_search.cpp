@@ -413,7 +413,7 @@ TEST(CliPlot, EveryFigureCommandDrawsPngSvgAndPdfWithARunnableScript) {
   }
   ASSERT_EQ(run_cli("horizon --horizon 4 --plot " + in + "horizon.pdf").status, 0);
   expect_figure(folder, "horizon", "pdf");
-  EXPECT_NE(read_file((folder / "horizon.gp").string()).find("Theorem 1: achievable"),
+  EXPECT_NE(read_file((folder / "horizon.gp").string()).find("Theorem 1, Gaussian error"),
             std::string::npos);
   ASSERT_EQ(
       run_cli("ceiling --snr-db 0 --pz 1 --out " + in + "map.csv --plot " + in + "map.pdf").status,

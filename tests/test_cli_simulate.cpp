@@ -306,9 +306,9 @@ TEST(CliReproduce, Fig3ShowsModuloBetweenTheBenchmarkAndLinearAtThePublishedLeve
   const double two_sided = std::stod(last[1]), two_sided_se = std::stod(last[2]);
   const double linear = std::stod(last[4]), linear_se = std::stod(last[5]);
   const double published = std::stod(last[7]), caption = std::stod(last[10]);
-  // The paper's Fig. 3 levels (docs/control.md, SI model b): 9.968 and 14.446, within Monte Carlo
+  // The paper's Fig. 3 levels (docs/control.md, SI model b): 9.9666 and 14.446, within Monte Carlo
   // error plus the finite-horizon transient (under 0.02 at T = 200).
-  EXPECT_LT(std::abs(two_sided - 9.968), 3 * two_sided_se + 0.02) << csv;
+  EXPECT_LT(std::abs(two_sided - 9.9666), 3 * two_sided_se + 0.02) << csv;
   EXPECT_LT(std::abs(linear - 14.446), 3 * linear_se + 0.02) << csv;
   for (double modulo : {published, caption}) {
     EXPECT_LT(two_sided, modulo);

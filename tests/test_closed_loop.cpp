@@ -460,9 +460,10 @@ void expect_finite(const SimulationResult& r) {
 TEST(ClosedLoop, Fig5UncertainAndTrackingSchemesRunAndTheTwoSidedSensorIsCheapest) {
   // The paper's Fig. 5 plant at 9 dB with rho_c = 0.9 and R = 10, both scalings: every scheme
   // gives finite costs, and the two-sided sensor (which knows everything) beats the state codes.
-  // Measured at 2^14 runs, cost at T = 200 (+- 1 se): tracking two-sided 14.32 (0.008), linear
-  // 32.62 / 32.61 (0.024, worst case / randomized), modulo 32.59 / 32.55 (0.024); Scheme 4
-  // linear 32.20 / 28.32 (0.03), modulo 32.14 / 27.19 (0.03). The modulo code's edge over the
+  // Measured at 2^14 runs, cost at T = 200 (+- 1 se): Scheme 4 linear 32.20 / 28.32 (0.03,
+  // worst case / randomized), modulo 32.14 / 27.19 (0.03); Scheme 5's state part q X^2 + q eta^2
+  // (which grows with T) about 4590 two-sided and 5510 for both state codes at worst-case
+  // scaling (the caption's tuple at unit power, 2^16 runs, +- 13). The modulo code's edge over the
   // linear one is within ~2 se except for Scheme 4's randomized scaling, so it is not asserted:
   // the sensor's power recursion at L/3 grows as (lambda - L/3)^2 = 1.97 per step, and both
   // codes send almost nothing after the first steps (E[A^2] 0.01-0.13 over the horizon).

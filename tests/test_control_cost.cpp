@@ -61,11 +61,11 @@ TEST(SteadyState, CorrelationModelMatchesTheFig3Levels) {
   const double snr = std::pow(10.0, 0.6);
   const SteadyState both = modjscc::two_sided_steady_state(fig3, si);
   expect_relative(both.sdr, (1 + snr) / 0.19);
-  EXPECT_NEAR(both.cost, 9.968, 2e-3);
+  expect_relative(both.cost, 9.96660054780643);  // docs/control.md: 9.96660 (9.99 dB)
   EXPECT_NEAR(10 * std::log10(both.cost), 9.99, 5e-3);
   const SteadyState linear = modjscc::linear_steady_state(fig3, si);
   expect_relative(linear.sdr, 1 + snr + 0.81 / 0.19);
-  EXPECT_NEAR(linear.cost, 14.446, 2e-3);
+  expect_relative(linear.cost, 14.4457299480179);
   EXPECT_NEAR(10 * std::log10(linear.cost), 11.60, 5e-3);
 }
 

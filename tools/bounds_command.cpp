@@ -65,7 +65,7 @@ std::string summary(const api::BoundsReport& b) {
         << b.modulo.coupling_gap << ")";
   out << "\n\n  Theorem 2, no scheme can beat     J >= " << b.two_sided.cost << " "
       << in_db(b.two_sided.cost, "%.10g") << "\n"
-      << "  Theorem 1, the modulo scheme gets J  = " << b.modulo.state.cost << " "
+      << "  Theorem 1, modulo, Gaussian error J  = " << b.modulo.state.cost << " "
       << in_db(b.modulo.state.cost, "%.10g") << ", linear " << b.linear.cost << " "
       << in_db(b.linear.cost, "%.10g") << "\n";
   return out.str();

@@ -68,7 +68,7 @@ std::string script_body(const GnuplotFigure& figure, const api::HorizonReport& r
        "two-sided steady state J_inf (Theorem 2: no scheme does better)"},
       {report.linear ? std::optional<double>(report.linear->cost) : std::nullopt,
        "linear steady state J_inf"},
-      {achievable, "modulo steady state J_inf (Theorem 1: achievable)"}};
+      {achievable, "modulo steady state J_inf (Theorem 1, Gaussian error)"}};
   for (std::size_t c = 0; c < 3; ++c)
     if (levels[c].first)
       script << ", \\\n     " << to_db(*levels[c].first) << " with lines dt (2,5) lw 1.5 lc rgb '"

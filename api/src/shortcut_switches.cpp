@@ -66,9 +66,10 @@ const std::vector<Definition>& definitions() {
       choice_switch("modulo_mse", &Shortcuts::modulo_mse,
                     "Schemes 4-5, modulo code: the P_{t|t} of the power recursion and the next "
                     "prediction: posterior (the decoder's exact variance), constant (Fig. 4's "
-                    "code: 10^(-1/20) (1-rho^2)/(1+(1-rho^2) SNR)) or linear-minus-1db (Fig. 5's "
-                    "code: P_{t|t-1} / (1 + SNR P'/P'_X) times 10^(-1/20), P' and P'_X those of "
-                    "a linear code without SI at power factor 0.925 run alongside)",
+                    "code: 10^(-1/20) (1-rho_c^2)/(1+(1-rho_c^2) SNR) sigma_W^2, 0.0964 at SNR 6 "
+                    "dB, rho_c = 0.9) or linear-minus-1db (Fig. 5's code: P_{t|t-1} / (1 + SNR "
+                    "P'/P'_X) times 10^(-1/20), i.e. lowered by 0.5 dB, not 1 dB, P' and P'_X "
+                    "those of a linear code without SI at power factor 0.925 run alongside)",
                     [](const SchemeTraits& t) { return sends_state(t) && t.uses_modulo_code; }),
       factor_switch("power_factor", &Shortcuts::power_factor,
                     "Schemes 4-5: the sensor scales by this times its P_X (Fig. 5's code: 0.925 "
@@ -81,7 +82,8 @@ const std::vector<Definition>& definitions() {
       choice_switch("decoder_si", &Shortcuts::decoder_si,
                     "the controller's SI: real (Y_t), none (linear and two-sided codes: Fig. 5's "
                     "code decoded them without SI) or synthetic (Schemes 4-5, modulo: Fig. 5's "
-                    "code drew r X_t/sqrt(P_X) + sqrt(1-r^2) N(0,1), r^2 = 1 - P_{t|t-1}/P_X)",
+                    "code drew rho_s X_t/sqrt(P_X) + sqrt(1-rho_s^2) N(0,1), rho_s^2 = 1 - "
+                    "P_{t|t-1}/P_X)",
                     [](const SchemeTraits&) { return true; }),
       choice_switch("tracking_cost", &Shortcuts::tracking_cost,
                     "Scheme 5: the cost reported, augmented-state (q X_t^2 + q eta_t^2, the state "

@@ -20,14 +20,14 @@
 // --------------------------------
 // Normalized source X ~ N(0,1), SI Y = X + Z (Z ~ N(0, s2)), channel B = c_k + beta X + N
 // (N ~ N(0, sigma2)) on cell k. Rotate the observations into two independent statistics:
-//   d = B - beta Y                      ~ N(c_k, S),            S = sigma2 + beta^2 s2,
-//   e = (beta s2 B + sigma2 Y) / S      ~ N(X + kappa c_k, tau2), kappa = beta s2 / S,
-// with tau2 = s2 sigma2 / S. d depends on the cell only; given e and the cell, X is N(m_k, v)
+//   d = B - beta Y                      ~ N(c_k, V_d),          V_d = sigma2 + beta^2 s2,
+//   e = (beta s2 B + sigma2 Y) / V_d    ~ N(X + kappa c_k, tau2), kappa = beta s2 / V_d,
+// with tau2 = s2 sigma2 / V_d (docs/decoder-and-engine.md; S there is the Riccati solution). d depends on the cell only; given e and the cell, X is N(m_k, v)
 // truncated to C_k, m_k = (e - kappa c_k)/(1 + tau2), v = tau2/(1 + tau2). So with
 // a_k(e) = N(e - kappa c_k; 0, 1 + tau2) P_k(e) (P_k the mass of N(m_k, v) on C_k) and the
 // truncated mean mu_k and variance V_k,
 //   D = integral de H(e),
-//   H(e) = sum_k a_k V_k  +  integral dd sum_k a_k N(d; c_k, S) (mu_k - mubar(d, e))^2,
+//   H(e) = sum_k a_k V_k  +  integral dd sum_k a_k N(d; c_k, V_d) (mu_k - mubar(d, e))^2,
 // the law of total variance given (d, e): within-cell variance plus the spread of the cell means
 // under the cell posterior. Both parts are sums of non-negative terms: no cancellation, even
 // where D is 1e-7 of P_X. The truncated moments are exact (log-domain normal tails); only the

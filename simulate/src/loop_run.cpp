@@ -75,7 +75,8 @@ StepEstimate LoopRun::observe_and_decode(int t) {
   const double p_x = model_.sensor_power(shared_);
   double pz = model_.noise_power(predicted_, p_x);
   if (model_.shortcuts().decoder_si == DecoderSi::synthetic) {
-    // r X_t/sqrt(P_X) + sqrt(1 - r^2) N(0, 1), r^2 = 1 - P/P_X, is X_t plus this noise.
+    // rho_s X_t/sqrt(P_X) + sqrt(1 - rho_s^2) N(0, 1), rho_s^2 = 1 - P/P_X, is X_t plus this
+    // noise.
     if (!(p_x > predicted_))
       throw outside_supported_range(
           "run " + std::to_string(run_) + " at t = " + std::to_string(t + 1) +

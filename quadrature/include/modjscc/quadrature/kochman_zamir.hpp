@@ -3,8 +3,10 @@
 /// Kochman and Zamir's scalar scheme with its own decoder, "modulo, then linear estimate".
 ///
 /// The encoder sends A = [gamma Xn] reduced into [-delta, delta), which is the modulo encoder
-/// with alpha = 0, beta = gamma, Delta = 2 delta/gamma (docs/model.md; evaluate it with the MMSE
-/// decoder through sdr_modulo). Their decoder folds the SI out of the channel output,
+/// with alpha = 0, beta = gamma, Delta = 2 delta/gamma and the lattice representative
+/// (docs/model.md; evaluate it with the MMSE decoder through sdr_modulo). With the centroid
+/// representative the same numbers are another encoder (delta = 2.25, gamma = 1.05: power 0.881
+/// instead of 0.994). Their decoder folds the SI out of the channel output,
 /// W = [B - gamma Yn]_{2 delta} = [N - gamma Zn]_{2 delta} (the cell index cancels), and then
 /// estimates Xn linearly from (Yn, W) as if W were not folded: Xhat = a Yn + b W, with (a, b)
 /// the linear MMSE coefficients of the unfolded U = N - gamma Zn. Folding makes it a distinct,

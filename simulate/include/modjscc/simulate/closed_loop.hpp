@@ -82,7 +82,8 @@ enum class DecoderSi {
   real,       ///< Y_t = X_t + Z_t
   none,       ///< no SI (Fig. 5's code for the linear code and the two-sided benchmark)
   synthetic,  ///< modulo code: X_t plus independent noise P_X P/(P_X - P), P = P_{t|t-1}, i.e.
-              ///< r X_t/sqrt(P_X) + sqrt(1 - r^2) N(0, 1) with r = sqrt(1 - P/P_X) (Fig. 5's code)
+              ///< rho_s X_t/sqrt(P_X) + sqrt(1 - rho_s^2) N(0, 1) with rho_s = sqrt(1 - P/P_X)
+              ///< (Fig. 5's code)
 };
 /// The reference R' in the sensor's power model of Scheme 5.
 enum class ReferenceAtSensor {
