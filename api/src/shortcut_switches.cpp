@@ -68,7 +68,7 @@ const std::vector<Definition>& definitions() {
                     "prediction: posterior (the decoder's exact variance), constant (Fig. 4's "
                     "code: 10^(-1/20) (1-rho_c^2)/(1+(1-rho_c^2) SNR) sigma_W^2, 0.0964 at SNR 6 "
                     "dB, rho_c = 0.9) or linear-minus-1db (Fig. 5's code: P_{t|t-1} / (1 + SNR "
-                    "P'/P'_X) times 10^(-1/20), i.e. lowered by 0.5 dB, not 1 dB, P' and P'_X "
+                    "P'/P'_X) times 10^(-1/20), i.e. lowered by 0.5 dB, P' and P'_X "
                     "those of a linear code without SI at power factor 0.925 run alongside)",
                     [](const SchemeTraits& t) { return sends_state(t) && t.uses_modulo_code; }),
       factor_switch("power_factor", &Shortcuts::power_factor,

@@ -41,8 +41,8 @@ enum class Scaling {
 /// Scheme 3's update of P_{t|t}.
 enum class MseUpdate {
   sdr,  ///< P_{t|t-1} / SDR of the modulo code (the scheme as the paper states it)
-  /// the linear scheme's P_{t|t} times 10^(-1/20), i.e. lowered by 0.5 dB (the authors' code,
-  /// whose comments call it 1 dB)
+  /// the linear scheme's P_{t|t} times 10^(-1/20), i.e. lowered by 0.5 dB (the authors' code;
+  /// 10^(-1/20) is 1 dB on an amplitude's 20 log10 scale, applied here to a variance)
   linear_minus_1db,
 };
 /// Which P_{X_t} the sensor of Schemes 4-5 scales by (its power recursion, docs/schemes.md, run
