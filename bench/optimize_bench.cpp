@@ -62,8 +62,8 @@ BENCHMARK(BM_Fig3Bounds)
     ->UseRealTime()
     ->Iterations(1);
 
-// `modjscc ceiling` (best_scalar_mapping, default options) on 2 threads at the settings the
-// issue names: (P_Z/P_X as 1/arg1 in thousandths, SNR dB) = 1/9 at 10 and 20 dB, rho_c = 0.9
+// `modjscc ceiling` (best_scalar_mapping, default options) on 2 threads at the five settings of
+// docs/ceiling.md: (P_Z/P_X as 1/arg1 in thousandths, SNR dB) = 1/9 at 10 and 20 dB, rho_c = 0.9
 // (P_Z/P_X = 0.19/0.81) at 10 dB, 0.05 at 13 dB, 0.02 at 27 dB. Run:
 //   ./build/bench/bench_optimize --benchmark_filter=Ceiling --benchmark_repetitions=3
 void BM_Ceiling(benchmark::State& state) {

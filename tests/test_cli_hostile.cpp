@@ -1,7 +1,7 @@
 // The tool run as a hostile (or careless) user would: file names that try to reach gnuplot or
 // the shell, outputs that are devices or full disks, journals edited by hand, inputs that used to
 // hang or print infinities, and flags that used to be ignored or misnamed. Each case was a real
-// failure before it was fixed (issue 12); the test names say which.
+// failure before it was fixed; the test names say which.
 #include <gtest/gtest.h>
 #include <sys/stat.h>
 #include <unistd.h>

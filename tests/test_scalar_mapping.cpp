@@ -2,7 +2,7 @@
 // is checked for what it promises: never below the modulo optimum, power <= 1, and an SDR that
 // is the exact one of the map reported (against an independent product-rule integral in the
 // slow build), the same for any thread count. The fast build runs one setting, the slow one
-// (MODJSCC_SLOW_TESTS) the settings.
+// (MODJSCC_SLOW_TESTS) the five settings of docs/ceiling.md's table.
 
 #include <gtest/gtest.h>
 #include <omp.h>
@@ -107,7 +107,7 @@ void expect_ceiling(const Setting& setting, bool independent) {
 }
 
 TEST(BestScalarMapping, NeverBelowTheModuloOptimumAndExactForItsMap) {
-  // rho_c = 0.9 at 10 dB in the fast build; the settings in the slow one.
+  // rho_c = 0.9 at 10 dB in the fast build; docs/ceiling.md's five settings in the slow one.
   const double rho_9 = modjscc::si_noise_ratio_from_correlation(0.9);
   expect_ceiling(Setting::from_snr_db(1, rho_9, 10), MODJSCC_SLOW_TESTS);
   if (MODJSCC_SLOW_TESTS) {

@@ -757,7 +757,7 @@ class Errors(unittest.TestCase):
 # ---------------------------------------------------------------------------------------------
 class Hostile(unittest.TestCase):
     """Calls that used to return wrong or non-finite values, hang, or fail without naming the
-    argument (issue 12): each now gives a finite right answer or a named refusal."""
+    argument: each now gives a finite right answer or a named refusal."""
 
     def test_extreme_samples_are_refused_not_wrapped(self):
         sensor = modjscc.ModuloSensor(0.75, -1.18, 3.2)
