@@ -1,8 +1,9 @@
 #pragma once
 /// \file
 /// The `bounds` job: steady-state LQG costs of Scheme 1 (two-sided SI: Theorem 2's
-/// impossibility bound), Scheme 2 (linear) and Scheme 3 (modulo: Theorem 1's achievable cost,
-/// with given coefficients or coefficients optimized jointly with their fixed point).
+/// impossibility bound), Scheme 2 (linear) and Scheme 3 (modulo: Theorem 1's cost, a Gaussian
+/// approximation of the loop's estimation error, docs/control.md; with given coefficients or
+/// coefficients optimized jointly with their fixed point).
 
 #include "modjscc/api/control_sweep.hpp"
 #include "modjscc/api/report.hpp"

@@ -2,8 +2,10 @@
 /// \file
 /// Steady states and LQG costs of docs/control.md: the estimation fixed point P = lambda^2 P/SDR(P) +
 /// sigma_W^2 of each scheme, and J_inf = S sigma_W^2 + (q + (lambda^2 - 1) S) sigma_W^2 /
-/// (SDR_inf - lambda^2): Theorem 1 (achievable) with the modulo scheme's SDR, Theorem 2
-/// (impossibility) with the two-sided SI benchmark's.
+/// (SDR_inf - lambda^2): Theorem 1 (achievability) with the modulo scheme's SDR, Theorem 2
+/// (impossibility) with the two-sided SI benchmark's. For the linear schemes J_inf is exact; for
+/// the modulo scheme it takes the loop's estimation error as Gaussian (docs/control.md, "How
+/// exact Theorem 1 is").
 
 #include <functional>
 #include <stdexcept>
