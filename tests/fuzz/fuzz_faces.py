@@ -2583,6 +2583,12 @@ KNOWN_FAILURES = (
     # through libm's slow path; the work budget refuses it after 3 to 6 CPU s (to the end: 4
     # minutes). Seed 1 at 10^5 cases, case 14772.
     ("python", r"sdr", "hang", r"beta=891\.6039493607118"),
+    # Scheme 3 with the authors' MSE update (the linear MSE times 10^(-1/20)) at settings where
+    # the loop diverges: the controller loses track, its posteriors need more than 20000 cells,
+    # and the run is refused as outside the supported range after 6 to 9 CPU s (the slowness of
+    # the simulate entry of KNOWN_SLOW). Seed 1 at 10^5 cases, cases 63504 and 68594.
+    ("python", r"simulate", "hang", r"lambda_=-2\.45, sigma_w2=0\.481693931403809"),
+    ("python", r"simulate", "hang", r"sigma_w2=0\.795, si_correlation=0\.165"),
     # The empty broadcast of sdr(details=True), optimize and bounds gives an empty
     # dict (there is no report to take the keys from), as the module's docstring says; judged
     # as documented in judge_python_result.
